@@ -1,0 +1,39 @@
+cmake_minimum_required(VERSION 3.22)
+project(solobench VERSION 0.1.0 LANGUAGES CXX)
+
+# Release by default: the physics loop is the product, and Debug is ~10x slower.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(SOLOBENCH_WERROR "Treat warnings as errors (on in CI)" OFF)
+option(SOLOBENCH_BUILD_TESTS "Build the GoogleTest suite" ON)
+
+add_compile_options(-Wall -Wextra)
+if(SOLOBENCH_WERROR)
+  add_compile_options(-Werror)
+endif()
+
+include(cmake/Dependencies.cmake)
+
+# Where robots/ lives in the source tree; the binary also accepts --robots-dir or
+# SOLOBENCH_ROBOTS_DIR so an installed copy can point elsewhere.
+set(SOLOBENCH_ROBOTS_DIR "${CMAKE_CURRENT_SOURCE_DIR}/robots")
+
+add_subdirectory(metrics)
+add_subdirectory(reports)
+add_subdirectory(robots)
+add_subdirectory(harness)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/render/CMakeLists.txt)
+  add_subdirectory(render)
+endif()
+
+if(SOLOBENCH_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

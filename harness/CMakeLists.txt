@@ -1,0 +1,5 @@
+add_subdirectory(sim)
+add_subdirectory(cli)
+
+add_executable(solobench main.cc)
+target_link_libraries(solobench PRIVATE solobench_cli)

@@ -1,0 +1,154 @@
+// `solobench bench`: physics throughput of the harness against a bare Bullet loop on the same
+// model, measured in the same run (the machines are noisy: compare ratios, not absolutes), and
+// memory per world. A benchmark prints figures; it is not a timed test.
+#include <BulletDynamics/Featherstone/btMultiBody.h>
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+
+#include <algorithm>
+#include <chrono>
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+#include "harness/cli/cli.h"
+#include "harness/sim/simulation.h"
+#include "metrics/statistics.h"
+#include "reports/text_table.h"
+
+namespace solobench::cli {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+struct BenchOptions {
+  std::vector<std::string> robots;
+  std::vector<std::string> terrains{"flat", "uneven"};
+  double seconds = 5;  // simulated seconds per measurement
+  int repeats = 5;
+  int memory_worlds = 16;
+  bool markdown = false;
+};
+
+sim::SimulationSpec MakeSpec(const std::string& terrain) {
+  sim::SimulationSpec spec;
+  spec.terrain.kind = sim::ParseTerrainKind(terrain);
+  return spec;
+}
+
+// Harness: the full control step (PD at 1 kHz, pushes, observation, termination at 50 Hz).
+double HarnessStepsPerSecond(const sim::RobotModel& model, const sim::SimulationSpec& spec,
+                             double seconds) {
+  sim::Simulation s(model, spec, 7);
+  const auto hold = s.HoldDefaultPose();
+  const long control_steps = std::lround(seconds / s.control_dt_s());
+  const auto t0 = Clock::now();
+  for (long k = 0; k < control_steps; ++k) s.ControlStep(hold);
+  const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
+  return control_steps * spec.decimation / wall;
+}
+
+// Bare loop: the same Bullet objects, stepped with an inline PD and nothing else.
+double BareStepsPerSecond(const sim::RobotModel& model, const sim::SimulationSpec& spec,
+                          double seconds) {
+  sim::Simulation s(model, spec, 7);
+  btMultiBody& mb = s.world().bullet_multibody();
+  btMultiBodyDynamicsWorld& world = s.world().bullet_world();
+  struct Dof {
+    int link;
+    double target, kp, kd, limit;
+  };
+  std::vector<Dof> dofs;
+  for (int j = 0; j < model.num_dofs(); ++j)
+    if (s.world().IsDof(j))
+      dofs.push_back({s.world().BulletDof(j), model.joints[j].default_rad,
+                      model.spec.standing_kp_Nm_per_rad, model.spec.standing_kd_Nm_s_per_rad,
+                      model.joints[j].actuator.TorqueLimit()});
+  const double dt = spec.physics_dt_s;
+  const long steps = std::lround(seconds / dt);
+  const auto t0 = Clock::now();
+  for (long k = 0; k < steps; ++k) {
+    for (const Dof& d : dofs) {
+      const double tau = d.kp * (d.target - mb.getJointPos(d.link)) - d.kd * mb.getJointVel(d.link);
+      mb.addJointTorque(d.link, std::clamp(tau, -d.limit, d.limit));
+    }
+    world.stepSimulation(dt, 0, dt);
+  }
+  const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
+  return steps / wall;
+}
+
+// Resident set size from /proc, bytes.
+double RssBytes() {
+  std::ifstream in("/proc/self/status");
+  std::string key;
+  while (in >> key) {
+    if (key == "VmRSS:") {
+      double kb = 0;
+      in >> kb;
+      return kb * 1024;
+    }
+    in.ignore(1 << 12, '\n');
+  }
+  return 0;
+}
+
+// Memory per world: RSS grown by building and stepping n simulations, divided by n.
+double BytesPerWorld(const sim::RobotModel& model, const sim::SimulationSpec& spec, int n) {
+  const double before = RssBytes();
+  std::vector<std::unique_ptr<sim::Simulation>> sims;
+  for (int i = 0; i < n; ++i) {
+    sims.push_back(std::make_unique<sim::Simulation>(model, spec, 100 + i));
+    for (int k = 0; k < 25; ++k) sims.back()->ControlStep(sims.back()->HoldDefaultPose());
+  }
+  return (RssBytes() - before) / n;
+}
+
+}  // namespace
+
+void AddBenchCommand(CLI::App& app, const GlobalOptions& global, int& exit_code) {
+  auto o = std::make_shared<BenchOptions>();
+  auto* cmd = app.add_subcommand(
+      "bench", "Physics steps/s of the harness vs a bare Bullet loop, and memory per world");
+  cmd->add_option("-r,--robot", o->robots, "robots (default: all)");
+  cmd->add_option("-t,--terrain", o->terrains, "terrains")->capture_default_str();
+  cmd->add_option("--seconds", o->seconds, "simulated seconds per measurement")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--repeats", o->repeats, "measurements per figure (median reported)")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--memory-worlds", o->memory_worlds, "worlds built for the memory figure")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd->add_flag("--markdown", o->markdown, "print a Markdown table");
+  cmd->callback([&global, &exit_code, o] {
+    const auto names = o->robots.empty() ? robots::ListRobots(global.robots_dir) : o->robots;
+    reports::TextTable t(
+        {"robot", "terrain", "bare steps/s", "harness steps/s", "harness/bare", "MB/world"});
+    t.SetAlign(1, reports::TextTable::Align::kLeft);
+    std::cerr << "bench: 1 thread, physics 1 kHz, " << o->seconds << " s simulated x " << o->repeats
+              << " repeats per figure, medians\n";
+    for (const auto& name : names) {
+      const sim::RobotModel model = sim::LoadRobotModel(global.robots_dir, name);
+      for (const auto& terrain : o->terrains) {
+        const sim::SimulationSpec spec = MakeSpec(terrain);
+        std::vector<double> bare, harness;
+        for (int r = 0; r < o->repeats; ++r) {  // interleaved, so drift hits both alike
+          bare.push_back(BareStepsPerSecond(model, spec, o->seconds));
+          harness.push_back(HarnessStepsPerSecond(model, spec, o->seconds));
+        }
+        const double b = metrics::Median(bare), h = metrics::Median(harness);
+        const double mb = BytesPerWorld(model, spec, o->memory_worlds) / (1024.0 * 1024.0);
+        using reports::Fmt;
+        t.AddRow(
+            {name, terrain, Fmt("%.0f", b), Fmt("%.0f", h), Fmt("%.3f", h / b), Fmt("%.2f", mb)});
+        std::cerr << "  " << name << " " << terrain << " done\n";
+      }
+    }
+    t.Print(std::cout, o->markdown);
+    exit_code = 0;
+  });
+}
+
+}  // namespace solobench::cli

@@ -1,0 +1,35 @@
+#include "harness/cli/cli.h"
+
+#include <iostream>
+
+#include "robots/robot_spec.h"
+
+namespace solobench::cli {
+
+int Main(int argc, char** argv) {
+  CLI::App app{
+      "solobench: headless evaluation harness for solo8 / solo9 / solo12 locomotion in Bullet"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "solobench 0.1.0");
+  GlobalOptions global;
+  global.robots_dir = robots::DefaultRobotsDir();
+  app.add_option("--robots-dir", global.robots_dir,
+                 "folder holding <robot>/robot.json (default: $SOLOBENCH_ROBOTS_DIR or the "
+                 "source tree's robots/)")
+      ->check(CLI::ExistingDirectory);
+  int exit_code = 0;
+  AddRobotsCommand(app, global, exit_code);
+  AddStandCommand(app, global, exit_code);
+  AddBenchCommand(app, global, exit_code);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const std::exception& e) {
+    std::cerr << "solobench: error: " << e.what() << "\n";
+    return 2;
+  }
+  return exit_code;
+}
+
+}  // namespace solobench::cli

@@ -1,0 +1,23 @@
+// The solobench command line: subcommands registered on one CLI11 app.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <filesystem>
+#include <string>
+
+namespace solobench::cli {
+
+// Options every subcommand shares.
+struct GlobalOptions {
+  std::filesystem::path robots_dir;  // robots/ folder (default: the source tree's)
+};
+
+// Each subcommand adds itself to `app`; the callback runs it and sets the exit code.
+void AddRobotsCommand(CLI::App& app, const GlobalOptions& global, int& exit_code);
+void AddStandCommand(CLI::App& app, const GlobalOptions& global, int& exit_code);
+void AddBenchCommand(CLI::App& app, const GlobalOptions& global, int& exit_code);
+
+// Entry point: parses, runs, and turns exceptions into a message and exit code 2.
+int Main(int argc, char** argv);
+
+}  // namespace solobench::cli

@@ -1,0 +1,243 @@
+#include "harness/sim/robot_model.h"
+
+#include <console_bridge/console.h>
+
+#include <urdf_parser/urdf_parser.h>
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <limits>
+#include <mutex>
+#include <sstream>
+#include <stdexcept>
+
+namespace solobench::sim {
+namespace {
+
+// urdfdom reports parse problems through console_bridge and returns nullptr; this handler
+// collects those messages so the exception can carry them instead of stderr.
+class CollectingHandler : public console_bridge::OutputHandler {
+ public:
+  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_WARN) lines.push_back(text);
+  }
+  std::vector<std::string> lines;
+};
+
+urdf::ModelInterfaceSharedPtr ParseUrdf(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path.string() + ": cannot read URDF file");
+  std::stringstream text;
+  text << in.rdbuf();
+  // console_bridge's handler is process-global: serialize loads.
+  static std::mutex mutex;
+  std::lock_guard<std::mutex> lock(mutex);
+  CollectingHandler handler;
+  console_bridge::useOutputHandler(&handler);
+  urdf::ModelInterfaceSharedPtr model;
+  try {
+    model = urdf::parseURDF(text.str());
+  } catch (const std::exception& e) {
+    handler.lines.push_back(e.what());
+  }
+  console_bridge::restorePreviousOutputHandler();
+  if (!model) {
+    std::string msg = path.string() + ": invalid URDF";
+    for (const auto& l : handler.lines) msg += "\n  " + l;
+    throw std::runtime_error(msg);
+  }
+  return model;
+}
+
+Eigen::Isometry3d ToIsometry(const urdf::Pose& p) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = Eigen::Quaterniond(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z)
+                   .normalized()
+                   .toRotationMatrix();
+  X.translation() = Eigen::Vector3d(p.position.x, p.position.y, p.position.z);
+  return X;
+}
+
+Primitive ToPrimitive(const urdf::Geometry& g, const urdf::Pose& origin, const std::string& where) {
+  Primitive p;
+  p.X_LS = ToIsometry(origin);
+  switch (g.type) {
+    case urdf::Geometry::BOX: {
+      const auto& b = static_cast<const urdf::Box&>(g);
+      p.kind = Primitive::Kind::kBox;
+      p.size = {b.dim.x, b.dim.y, b.dim.z};
+      break;
+    }
+    case urdf::Geometry::SPHERE:
+      p.kind = Primitive::Kind::kSphere;
+      p.size = {static_cast<const urdf::Sphere&>(g).radius, 0, 0};
+      break;
+    case urdf::Geometry::CYLINDER: {
+      const auto& c = static_cast<const urdf::Cylinder&>(g);
+      p.kind = Primitive::Kind::kCylinder;
+      p.size = {c.radius, c.length, 0};
+      break;
+    }
+    default:
+      throw std::runtime_error(where + ": only box, sphere and cylinder geometry is supported");
+  }
+  return p;
+}
+
+// Inertia about the COM in the inertial frame I, rotated to its principal axes. Keeps the
+// products of inertia: dropping them would misplace the leg's swing dynamics.
+void SetInertia(const urdf::Inertial& in, LinkModel& link) {
+  const Eigen::Isometry3d X_LI = ToIsometry(in.origin);
+  Eigen::Matrix3d I_I;
+  I_I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(I_I);
+  Eigen::Matrix3d R_IB = eig.eigenvectors();
+  if (R_IB.determinant() < 0) R_IB.col(2) = -R_IB.col(2);  // keep a right-handed frame
+  link.mass_kg = in.mass;
+  link.inertia_B = eig.eigenvalues();
+  link.X_LB = X_LI;
+  link.X_LB.linear() = X_LI.linear() * R_IB;
+}
+
+}  // namespace
+
+double RobotModel::TotalMass() const {
+  double m = 0;
+  for (const auto& l : links) m += l.mass_kg;
+  return m;
+}
+
+int RobotModel::LinkIndex(const std::string& name) const {
+  for (size_t i = 0; i < links.size(); ++i)
+    if (links[i].name == name) return static_cast<int>(i);
+  return -1;
+}
+
+int RobotModel::JointIndex(const std::string& name) const {
+  for (size_t i = 0; i < joints.size(); ++i)
+    if (joints[i].name == name) return static_cast<int>(i);
+  return -1;
+}
+
+std::vector<Eigen::Isometry3d> RobotModel::LinkPoses(const Eigen::Isometry3d& X_WR,
+                                                     const Eigen::VectorXd& q) const {
+  std::vector<double> q_link(links.size(), 0.0);
+  for (size_t j = 0; j < joints.size(); ++j) q_link[joints[j].link] = q[j];
+  std::vector<Eigen::Isometry3d> X_WL(links.size());
+  for (size_t i = 0; i < links.size(); ++i) {
+    const LinkModel& l = links[i];
+    if (l.parent < 0) {
+      X_WL[i] = X_WR;
+      continue;
+    }
+    Eigen::Isometry3d X_PL = l.X_PL_zero;
+    if (l.joint_type == JointType::kRevolute) X_PL.rotate(Eigen::AngleAxisd(q_link[i], l.axis_L));
+    X_WL[i] = X_WL[l.parent] * X_PL;
+  }
+  return X_WL;
+}
+
+RobotModel BuildRobotModel(const robots::RobotSpec& spec) {
+  const std::string file = spec.urdf.string();
+  const auto urdf = ParseUrdf(spec.urdf);
+  RobotModel model;
+  model.spec = spec;
+
+  // every link must hang off the single root; urdfdom rejects two roots, but a link can also
+  // be named by no joint at all when it is the only one besides the root
+  std::function<void(const urdf::LinkConstSharedPtr&, int)> add =
+      [&](const urdf::LinkConstSharedPtr& link, int parent) {
+        const std::string where = file + ": link '" + link->name + "'";
+        LinkModel m;
+        m.name = link->name;
+        m.parent = parent;
+        if (!link->inertial) throw std::runtime_error(where + " has no <inertial>");
+        if (!(link->inertial->mass > 0))
+          throw std::runtime_error(where + ": <mass value> must be > 0, got " +
+                                   std::to_string(link->inertial->mass));
+        SetInertia(*link->inertial, m);
+        if (m.inertia_B.minCoeff() < 0)
+          throw std::runtime_error(where + ": inertia tensor is not positive semi-definite");
+        for (const auto& c : link->collision_array)
+          if (c && c->geometry) m.collisions.push_back(ToPrimitive(*c->geometry, c->origin, where));
+        for (const auto& v : link->visual_array) {
+          if (!v || !v->geometry) continue;
+          Primitive p = ToPrimitive(*v->geometry, v->origin, where);
+          if (v->material)
+            p.rgba = {v->material->color.r, v->material->color.g, v->material->color.b,
+                      v->material->color.a};
+          m.visuals.push_back(p);
+        }
+        if (const auto& j = link->parent_joint) {
+          const std::string jwhere = file + ": joint '" + j->name + "'";
+          m.joint_name = j->name;
+          m.X_PL_zero = ToIsometry(j->parent_to_joint_origin_transform);
+          switch (j->type) {
+            case urdf::Joint::REVOLUTE:
+            case urdf::Joint::CONTINUOUS: {
+              m.joint_type = JointType::kRevolute;
+              Eigen::Vector3d a(j->axis.x, j->axis.y, j->axis.z);
+              if (a.norm() < 1e-9) throw std::runtime_error(jwhere + ": zero <axis>");
+              m.axis_L = a.normalized();
+              m.continuous = j->type == urdf::Joint::CONTINUOUS;
+              const double inf = std::numeric_limits<double>::infinity();
+              m.lower_rad = m.continuous || !j->limits ? -inf : j->limits->lower;
+              m.upper_rad = m.continuous || !j->limits ? inf : j->limits->upper;
+              break;
+            }
+            case urdf::Joint::FIXED:
+              m.joint_type = JointType::kFixed;
+              break;
+            default:
+              throw std::runtime_error(jwhere +
+                                       ": unsupported joint type (allowed: revolute, "
+                                       "continuous, fixed)");
+          }
+        }
+        const int index = static_cast<int>(model.links.size());
+        model.links.push_back(std::move(m));
+        for (const auto& child : link->child_links) add(child, index);
+      };
+  add(urdf->getRoot(), -1);
+  if (model.links.size() != urdf->links_.size()) {
+    for (const auto& [name, link] : urdf->links_)
+      if (model.LinkIndex(name) < 0)
+        throw std::runtime_error(file + ": link '" + name +
+                                 "' is not connected to the root link '" + urdf->getRoot()->name +
+                                 "'");
+  }
+
+  for (const auto& name : spec.joint_order) {
+    JointModel j;
+    j.name = name;
+    for (size_t i = 0; i < model.links.size(); ++i)
+      if (model.links[i].joint_name == name) j.link = static_cast<int>(i);
+    if (j.link < 0)
+      throw std::runtime_error(file + ": joint '" + name + "' of " +
+                               (spec.dir / "robot.json").string() +
+                               " joint_order is not in the URDF");
+    if (model.links[j.link].joint_type != JointType::kRevolute)
+      throw std::runtime_error(file + ": joint '" + name + "' in joint_order is not revolute");
+    j.actuator = spec.actuators.at(name);
+    j.default_rad = spec.default_pose_rad.at(name);
+    model.joints.push_back(j);
+  }
+  auto link_index = [&](const std::string& name, const char* what) {
+    const int i = model.LinkIndex(name);
+    if (i < 0)
+      throw std::runtime_error((spec.dir / "robot.json").string() + ": " + what + " link '" + name +
+                               "' is not in " + file);
+    return i;
+  };
+  for (const auto& f : spec.feet) model.foot_links.push_back(link_index(f.link, "foot"));
+  for (const auto& t : spec.termination_contact_links)
+    model.termination_links.push_back(link_index(t, "termination contact"));
+  return model;
+}
+
+RobotModel LoadRobotModel(const std::filesystem::path& robots_dir, const std::string& name) {
+  return BuildRobotModel(robots::LoadRobotByName(robots_dir, name));
+}
+
+}  // namespace solobench::sim

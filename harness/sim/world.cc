@@ -1,0 +1,439 @@
+#include "harness/sim/world.h"
+
+#include <BulletCollision/CollisionShapes/btBoxShape.h>
+#include <BulletCollision/CollisionShapes/btCompoundShape.h>
+#include <BulletCollision/CollisionShapes/btCylinderShape.h>
+#include <BulletCollision/CollisionShapes/btSphereShape.h>
+#include <BulletDynamics/Featherstone/btMultiBody.h>
+#include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <BulletDynamics/Featherstone/btMultiBodyJointLimitConstraint.h>
+#include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
+#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+#include <btBulletCollisionCommon.h>
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <map>
+#include <stdexcept>
+
+#include "harness/sim/bullet_convert.h"
+#include "harness/sim/terrain_collision.h"
+
+namespace solobench::sim {
+
+// Collision groups: the robot touches the ground only (no self collision, as legged_gym's
+// default), the ground touches everything.
+constexpr int kGroundGroup = 1;
+constexpr int kRobotGroup = 2;
+
+// One Bullet body: a model link that starts at the root or at a simulated revolute joint, plus
+// every link hanging below it through fixed or locked joints (merged: fewer Featherstone links
+// is faster and exactly equivalent for rigid attachments).
+struct World::Body {
+  int first_link = -1;  // model link whose frame is the body frame L
+  int parent_body = -1;
+  Eigen::Isometry3d X_LB = Eigen::Isometry3d::Identity();  // COM principal frame in L (merged)
+  double mass_kg = 0;
+  Eigen::Vector3d inertia_B = Eigen::Vector3d::Zero();
+  btMultiBodyLinkCollider* collider = nullptr;
+  btCompoundShape* shape = nullptr;
+  std::vector<int> child_shape_link;  // compound child index -> model link
+};
+
+struct World::Impl {
+  btDefaultCollisionConfiguration config;
+  btCollisionDispatcher dispatcher{&config};
+  btDbvtBroadphase broadphase;
+  btMultiBodyConstraintSolver solver;
+  btMultiBodyDynamicsWorld world{&dispatcher, &broadphase, &solver, &config};
+  std::unique_ptr<TerrainCollision> ground;
+  std::unique_ptr<btMultiBody> mb;
+  std::vector<Body> bodies;                // bodies[0] is the base
+  std::vector<int> link_body;              // model link -> body
+  std::vector<Eigen::Isometry3d> X_BodyL;  // model link frame in its body's frame L
+  std::vector<std::unique_ptr<btCollisionShape>> shapes;
+  std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
+  std::vector<std::unique_ptr<btMultiBodyConstraint>> constraints;
+  std::map<const btCollisionObject*, int> collider_body;
+  btAlignedObjectArray<btQuaternion> scratch_q;
+  btAlignedObjectArray<btVector3> scratch_m;
+  Eigen::Vector3d pending_force_W = Eigen::Vector3d::Zero();
+
+  ~Impl() {
+    for (auto& c : constraints) world.removeMultiBodyConstraint(c.get());
+    for (auto& c : colliders) world.removeCollisionObject(c.get());
+    if (ground)
+      for (auto* o : ground->objects()) world.removeCollisionObject(o);
+    if (mb) world.removeMultiBody(mb.get());
+  }
+};
+
+namespace {
+
+btCollisionShape* MakeShape(const Primitive& p) {
+  switch (p.kind) {
+    case Primitive::Kind::kBox:
+      return new btBoxShape(btVector3(p.size.x() / 2, p.size.y() / 2, p.size.z() / 2));
+    case Primitive::Kind::kSphere:
+      return new btSphereShape(p.size.x());
+    case Primitive::Kind::kCylinder:
+      return new btCylinderShapeZ(btVector3(p.size.x(), p.size.x(), p.size.y() / 2));
+  }
+  return nullptr;
+}
+
+Eigen::Matrix3d Skew(const Eigen::Vector3d& v) {
+  Eigen::Matrix3d S;
+  S << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
+  return S;
+}
+
+}  // namespace
+
+World::World(const RobotModel& model, const WorldOptions& options, const TerrainSpec& terrain_spec,
+             const HeightField& terrain)
+    : model_(model), options_(options), terrain_(terrain), impl_(std::make_unique<Impl>()) {
+  if (!(options.physics_dt_s > 0 && options.physics_dt_s <= 0.01))
+    throw std::invalid_argument("physics_dt_s must be in (0, 0.01], got " +
+                                std::to_string(options.physics_dt_s));
+  const robots::VariantSpec& variant = model.spec.Variant(options.variant);
+  Impl& im = *impl_;
+  const auto& links = model.links;
+  const int nl = static_cast<int>(links.size());
+
+  // which joints the variant welds, at which angle
+  std::vector<bool> locked(nl, false);
+  std::vector<double> locked_angle(nl, 0.0);
+  std::vector<bool> passive(model.joints.size(), false);
+  for (const auto& [name, ov] : variant.joints) {
+    const int j = model.JointIndex(name);
+    if (j < 0)
+      throw std::runtime_error("variant '" + variant.name + "' names unknown joint " + name);
+    if (ov.mode == robots::JointMode::kLocked) {
+      locked[model.joints[j].link] = true;
+      locked_angle[model.joints[j].link] = ov.locked_angle_rad;
+    }
+    passive[j] = ov.mode == robots::JointMode::kPassive;
+  }
+
+  // group model links into bodies; links are ordered parents first
+  im.link_body.assign(nl, -1);
+  im.X_BodyL.assign(nl, Eigen::Isometry3d::Identity());
+  for (int i = 0; i < nl; ++i) {
+    const LinkModel& l = links[i];
+    const bool starts_body = l.parent < 0 || (l.joint_type == JointType::kRevolute && !locked[i]);
+    if (starts_body) {
+      Body b;
+      b.first_link = i;
+      b.parent_body = l.parent < 0 ? -1 : im.link_body[l.parent];
+      im.link_body[i] = static_cast<int>(im.bodies.size());
+      im.bodies.push_back(b);
+    } else {
+      Eigen::Isometry3d X_PL = l.X_PL_zero;
+      if (locked[i]) X_PL.rotate(Eigen::AngleAxisd(locked_angle[i], l.axis_L));
+      im.link_body[i] = im.link_body[l.parent];
+      im.X_BodyL[i] = im.X_BodyL[l.parent] * X_PL;
+    }
+  }
+
+  // composite mass, COM and inertia of each body in its frame L, then principal axes
+  for (size_t b = 0; b < im.bodies.size(); ++b) {
+    Body& body = im.bodies[b];
+    double m = 0;
+    Eigen::Vector3d mc = Eigen::Vector3d::Zero();
+    for (int i = 0; i < nl; ++i) {
+      if (im.link_body[i] != static_cast<int>(b)) continue;
+      m += links[i].mass_kg;
+      mc += links[i].mass_kg * (im.X_BodyL[i] * links[i].X_LB).translation();
+    }
+    Eigen::Vector3d com = mc / m;
+    Eigen::Matrix3d I = Eigen::Matrix3d::Zero();
+    for (int i = 0; i < nl; ++i) {
+      if (im.link_body[i] != static_cast<int>(b)) continue;
+      const Eigen::Isometry3d X = im.X_BodyL[i] * links[i].X_LB;
+      const Eigen::Vector3d d = X.translation() - com;
+      I += X.linear() * links[i].inertia_B.asDiagonal() * X.linear().transpose() -
+           links[i].mass_kg * Skew(d) * Skew(d);
+    }
+    if (b == 0) {
+      // legged_gym's randomization: extra payload mass and a COM shift, inertia unchanged
+      m += options.added_base_mass_kg;
+      com += options.base_com_shift_m;
+      if (!(m > 0))
+        throw std::invalid_argument("added_base_mass_kg leaves a non-positive base mass");
+    } else {
+      // armature (reflected rotor inertia) as extra inertia about the joint axis: btMultiBody
+      // has no joint-space armature; this gets the joint's own inertia right, at the cost of a
+      // small over-count in the coupling with the parent's rotation
+      const int first = body.first_link;
+      const int j = [&] {
+        for (size_t k = 0; k < model.joints.size(); ++k)
+          if (model.joints[k].link == first) return static_cast<int>(k);
+        return -1;
+      }();
+      if (j >= 0) {
+        const Eigen::Vector3d a = links[first].axis_L;
+        I += model.joints[j].actuator.armature_kg_m2 * a * a.transpose();
+      }
+    }
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(I);
+    Eigen::Matrix3d R = eig.eigenvectors();
+    if (R.determinant() < 0) R.col(2) = -R.col(2);
+    body.mass_kg = m;
+    body.inertia_B = eig.eigenvalues().cwiseMax(1e-9);
+    body.X_LB.setIdentity();
+    body.X_LB.linear() = R;
+    body.X_LB.translation() = com;
+  }
+
+  // the multibody: base = body 0, links = the other bodies in order
+  const int nb = static_cast<int>(im.bodies.size());
+  im.mb = std::make_unique<btMultiBody>(nb - 1, im.bodies[0].mass_kg, ToBt(im.bodies[0].inertia_B),
+                                        false, false);
+  for (int b = 1; b < nb; ++b) {
+    const Body& body = im.bodies[b];
+    const Body& parent = im.bodies[body.parent_body];
+    const LinkModel& l = links[body.first_link];
+    const Eigen::Isometry3d X_BpJ = parent.X_LB.inverse() * im.X_BodyL[l.parent] * l.X_PL_zero;
+    const Eigen::Isometry3d X_BcJ = body.X_LB.inverse();
+    const Eigen::Quaterniond q_BcBp(X_BcJ.linear() * X_BpJ.linear().transpose());
+    im.mb->setupRevolute(b - 1, body.mass_kg, ToBt(body.inertia_B), body.parent_body - 1,
+                         ToBt(q_BcBp), ToBt(Eigen::Vector3d(X_BcJ.linear() * l.axis_L)),
+                         ToBt(X_BpJ.translation()), ToBt(Eigen::Vector3d(-X_BcJ.translation())),
+                         true);
+  }
+  im.mb->setLinearDamping(0);  // Bullet's default 0.04 would be an unmodelled drag
+  im.mb->setAngularDamping(0);
+  im.mb->setHasSelfCollision(false);
+  im.mb->setCanSleep(false);
+  im.mb->setUseGyroTerm(true);
+  im.mb->setMaxCoordinateVelocity(1000);  // divergence is detected by termination, not clamped
+  im.mb->finalizeMultiDof();
+  im.world.addMultiBody(im.mb.get());
+  im.world.setGravity(ToBt(options.gravity_W));
+  im.world.getSolverInfo().m_numIterations = options.solver_iterations;
+
+  // colliders: one compound per body, children posed in the body's COM frame
+  for (int b = 0; b < nb; ++b) {
+    Body& body = im.bodies[b];
+    auto compound = std::make_unique<btCompoundShape>(false);
+    for (int i = 0; i < nl; ++i) {
+      if (im.link_body[i] != b) continue;
+      for (const Primitive& p : links[i].collisions) {
+        im.shapes.emplace_back(MakeShape(p));
+        compound->addChildShape(ToBt(body.X_LB.inverse() * im.X_BodyL[i] * p.X_LS),
+                                im.shapes.back().get());
+        body.child_shape_link.push_back(i);
+      }
+    }
+    if (compound->getNumChildShapes() == 0) continue;
+    body.shape = compound.get();
+    auto col = std::make_unique<btMultiBodyLinkCollider>(im.mb.get(), b - 1);
+    col->setCollisionShape(compound.get());
+    col->setFriction(1.0);  // Bullet multiplies coefficients: the ground carries the episode's
+    col->setRestitution(1.0);
+    im.shapes.push_back(std::move(compound));
+    if (b == 0)
+      im.mb->setBaseCollider(col.get());
+    else
+      im.mb->getLink(b - 1).m_collider = col.get();
+    im.world.addCollisionObject(col.get(), kRobotGroup, kGroundGroup);
+    im.collider_body[col.get()] = b;
+    body.collider = col.get();
+    im.colliders.push_back(std::move(col));
+  }
+
+  // joints: limits as solver constraints, Coulomb friction as an implicit velocity motor
+  joint_dof_.assign(model.joints.size(), -1);
+  for (size_t j = 0; j < model.joints.size(); ++j) {
+    const JointModel& jm = model.joints[j];
+    if (locked[jm.link]) continue;
+    const int dof = im.link_body[jm.link] - 1;
+    joint_dof_[j] = dof;
+    const LinkModel& l = links[jm.link];
+    if (std::isfinite(l.lower_rad) && std::isfinite(l.upper_rad)) {
+      im.constraints.push_back(std::make_unique<btMultiBodyJointLimitConstraint>(
+          im.mb.get(), dof, l.lower_rad, l.upper_rad));
+    }
+    if (jm.actuator.friction_Nm > 0) {
+      im.constraints.push_back(std::make_unique<btMultiBodyJointMotor>(
+          im.mb.get(), dof, 0.0, jm.actuator.friction_Nm * options.physics_dt_s));
+    }
+  }
+  for (auto& c : im.constraints) im.world.addMultiBodyConstraint(c.get());
+  passive_ = passive;
+  locked_rad_.assign(model.joints.size(), 0.0);
+  for (size_t j = 0; j < model.joints.size(); ++j)
+    locked_rad_[j] = locked_angle[model.joints[j].link];
+
+  im.ground = std::make_unique<TerrainCollision>(terrain_, terrain_spec);
+  im.ground->SetContact(options.friction, options.restitution);
+  for (auto* o : im.ground->objects()) im.world.addCollisionObject(o, kGroundGroup, -1);
+
+  commands_.assign(model.joints.size(), JointCommand{});
+  tau_ = Eigen::VectorXd::Zero(model.num_dofs());
+}
+
+World::~World() = default;
+
+}  // namespace solobench::sim
+
+namespace solobench::sim {
+
+void World::Reset(const Eigen::Isometry3d& X_WR, const Eigen::Vector3d& v_WB_W,
+                  const Eigen::Vector3d& w_WB_W, const Eigen::VectorXd& q,
+                  const Eigen::VectorXd& dq) {
+  if (q.size() != model_.num_dofs() || dq.size() != model_.num_dofs())
+    throw std::invalid_argument("World::Reset: expected " + std::to_string(model_.num_dofs()) +
+                                " joint values, got q " + std::to_string(q.size()) + ", dq " +
+                                std::to_string(dq.size()));
+  Impl& im = *impl_;
+  im.mb->setBaseWorldTransform(ToBt(X_WR * im.bodies[0].X_LB));
+  im.mb->setBaseVel(ToBt(v_WB_W));
+  im.mb->setBaseOmega(ToBt(w_WB_W));
+  for (size_t j = 0; j < joint_dof_.size(); ++j) {
+    if (joint_dof_[j] < 0) continue;
+    im.mb->setJointPos(joint_dof_[j], q[j]);
+    im.mb->setJointVel(joint_dof_[j], dq[j]);
+  }
+  im.mb->clearForcesAndTorques();
+  im.mb->updateCollisionObjectWorldTransforms(im.scratch_q, im.scratch_m);
+  im.pending_force_W.setZero();
+  tau_.setZero();
+}
+
+void World::SetCommand(const std::vector<JointCommand>& commands) {
+  if (commands.size() != commands_.size())
+    throw std::invalid_argument("World::SetCommand: expected " + std::to_string(commands_.size()) +
+                                " joint commands, got " + std::to_string(commands.size()));
+  commands_ = commands;
+}
+
+void World::ApplyBaseForce(const Eigen::Vector3d& f_W) { impl_->pending_force_W += f_W; }
+
+void World::SetBaseLinearVelocity(const Eigen::Vector3d& v_WB_W) {
+  impl_->mb->setBaseVel(ToBt(v_WB_W));
+}
+
+void World::Step() {
+  Impl& im = *impl_;
+  btMultiBody& mb = *im.mb;
+  mb.clearForcesAndTorques();
+  for (size_t j = 0; j < joint_dof_.size(); ++j) {
+    const int dof = joint_dof_[j];
+    if (dof < 0) {
+      tau_[j] = 0;
+      continue;
+    }
+    const auto& act = model_.joints[j].actuator;
+    const double q = mb.getJointPos(dof), dq = mb.getJointVel(dof);
+    tau_[j] = passive_[j] ? 0.0 : DriveTorque(act, commands_[j], q, dq);
+    mb.addJointTorque(dof, tau_[j] + DampingTorque(act, dq));
+  }
+  if (!im.pending_force_W.isZero()) {
+    mb.addBaseForce(ToBt(im.pending_force_W));
+    im.pending_force_W.setZero();
+  }
+  im.world.stepSimulation(options_.physics_dt_s, 0, options_.physics_dt_s);
+  ++steps_;
+  time_s_ = steps_ * options_.physics_dt_s;
+}
+
+Eigen::Isometry3d World::X_WR() const {
+  return ToEigen(impl_->mb->getBaseWorldTransform()) * impl_->bodies[0].X_LB.inverse();
+}
+
+Eigen::Vector3d World::p_WBcm_W() const { return ToEigen(impl_->mb->getBasePos()); }
+Eigen::Vector3d World::v_WB_W() const { return ToEigen(impl_->mb->getBaseVel()); }
+Eigen::Vector3d World::w_WB_W() const { return ToEigen(impl_->mb->getBaseOmega()); }
+
+Eigen::VectorXd World::q() const {
+  Eigen::VectorXd q(model_.num_dofs());
+  for (size_t j = 0; j < joint_dof_.size(); ++j) {
+    if (joint_dof_[j] >= 0) {
+      q[j] = impl_->mb->getJointPos(joint_dof_[j]);
+    } else {
+      q[j] = locked_rad_[j];
+    }
+  }
+  return q;
+}
+
+Eigen::VectorXd World::dq() const {
+  Eigen::VectorXd dq = Eigen::VectorXd::Zero(model_.num_dofs());
+  for (size_t j = 0; j < joint_dof_.size(); ++j)
+    if (joint_dof_[j] >= 0) dq[j] = impl_->mb->getJointVel(joint_dof_[j]);
+  return dq;
+}
+
+std::vector<Eigen::Isometry3d> World::LinkPoses() const {
+  Impl& im = *impl_;
+  im.mb->forwardKinematics(im.scratch_q, im.scratch_m);
+  std::vector<Eigen::Isometry3d> X_WL(model_.links.size());
+  for (size_t i = 0; i < X_WL.size(); ++i) {
+    const int b = im.link_body[i];
+    const btTransform X_WB =
+        b == 0 ? im.mb->getBaseWorldTransform() : im.mb->getLink(b - 1).m_cachedWorldTransform;
+    X_WL[i] = ToEigen(X_WB) * im.bodies[b].X_LB.inverse() * im.X_BodyL[i];
+  }
+  return X_WL;
+}
+
+Eigen::Vector3d World::LinkPointVelocity(int link, const Eigen::Vector3d& p_W) const {
+  Impl& im = *impl_;
+  const int b = im.link_body[link];
+  const int n = im.mb->getNumLinks() + 1;
+  btAlignedObjectArray<btVector3> omega, vel;
+  omega.resize(n);
+  vel.resize(n);
+  im.mb->compTreeLinkVelocities(&omega[0], &vel[0]);  // in each body's COM frame
+  im.mb->forwardKinematics(im.scratch_q, im.scratch_m);
+  const btTransform X_WB =
+      b == 0 ? im.mb->getBaseWorldTransform() : im.mb->getLink(b - 1).m_cachedWorldTransform;
+  const Eigen::Matrix3d R_WB = ToEigen(X_WB).linear();
+  const Eigen::Vector3d w_W = R_WB * ToEigen(omega[b]);
+  const Eigen::Vector3d v_W = R_WB * ToEigen(vel[b]);
+  return v_W + w_W.cross(p_W - ToEigen(X_WB.getOrigin()));
+}
+
+std::vector<LinkContact> World::Contacts() const {
+  Impl& im = *impl_;
+  std::vector<LinkContact> out(model_.links.size());
+  const int nm = im.dispatcher.getNumManifolds();
+  for (int m = 0; m < nm; ++m) {
+    const btPersistentManifold* man = im.dispatcher.getManifoldByIndexInternal(m);
+    const auto it0 = im.collider_body.find(man->getBody0());
+    const auto it1 = im.collider_body.find(man->getBody1());
+    if ((it0 == im.collider_body.end()) == (it1 == im.collider_body.end())) continue;
+    const bool robot_is_0 = it0 != im.collider_body.end();
+    const Body& body = im.bodies[robot_is_0 ? it0->second : it1->second];
+    for (int c = 0; c < man->getNumContacts(); ++c) {
+      const btManifoldPoint& cp = man->getContactPoint(c);
+      if (cp.getDistance() > 1e-3) continue;  // a cached point that has separated
+      const int child = robot_is_0 ? cp.m_index0 : cp.m_index1;
+      const int link = child >= 0 && child < static_cast<int>(body.child_shape_link.size())
+                           ? body.child_shape_link[child]
+                           : body.first_link;
+      // normalWorldOnB points from B to A; impulses act on A along it
+      const double sign = robot_is_0 ? 1.0 : -1.0;
+      const btVector3 impulse = cp.m_normalWorldOnB * cp.m_appliedImpulse +
+                                cp.m_lateralFrictionDir1 * cp.m_appliedImpulseLateral1 +
+                                cp.m_lateralFrictionDir2 * cp.m_appliedImpulseLateral2;
+      out[link].in_contact = true;
+      out[link].force_W += sign * ToEigen(impulse) / options_.physics_dt_s;
+    }
+  }
+  return out;
+}
+
+btMultiBody& World::bullet_multibody() { return *impl_->mb; }
+btMultiBodyDynamicsWorld& World::bullet_world() { return impl_->world; }
+
+double World::SimulatedMass() const {
+  double m = 0;
+  for (const auto& b : impl_->bodies) m += b.mass_kg;
+  return m;
+}
+
+}  // namespace solobench::sim

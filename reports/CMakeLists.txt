@@ -1,0 +1,4 @@
+# solobench_reports: formatting of tables for people and machines.
+file(GLOB REPORTS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
+add_library(solobench_reports ${REPORTS_SOURCES})
+target_include_directories(solobench_reports PUBLIC ${PROJECT_SOURCE_DIR})
