@@ -4,9 +4,9 @@
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 
+#include <malloc.h>
 #include <algorithm>
 #include <chrono>
-#include <fstream>
 #include <iostream>
 #include <memory>
 
@@ -78,30 +78,22 @@ double BareStepsPerSecond(const sim::RobotModel& model, const sim::SimulationSpe
   return steps / wall;
 }
 
-// Resident set size from /proc, bytes.
-double RssBytes() {
-  std::ifstream in("/proc/self/status");
-  std::string key;
-  while (in >> key) {
-    if (key == "VmRSS:") {
-      double kb = 0;
-      in >> kb;
-      return kb * 1024;
-    }
-    in.ignore(1 << 12, '\n');
-  }
-  return 0;
+// Heap bytes in use (glibc): unlike RSS it falls when memory is freed, so deltas are exact.
+double HeapBytes() {
+  const struct mallinfo2 mi = mallinfo2();
+  return static_cast<double>(mi.uordblks + mi.hblkhd);
 }
 
-// Memory per world: RSS grown by building and stepping n simulations, divided by n.
+// Memory per world: heap grown by building n simulations and stepping each 0.5 s (contact
+// caches fill on the first steps), divided by n.
 double BytesPerWorld(const sim::RobotModel& model, const sim::SimulationSpec& spec, int n) {
-  const double before = RssBytes();
+  const double before = HeapBytes();
   std::vector<std::unique_ptr<sim::Simulation>> sims;
   for (int i = 0; i < n; ++i) {
     sims.push_back(std::make_unique<sim::Simulation>(model, spec, 100 + i));
     for (int k = 0; k < 25; ++k) sims.back()->ControlStep(sims.back()->HoldDefaultPose());
   }
-  return (RssBytes() - before) / n;
+  return (HeapBytes() - before) / n;
 }
 
 }  // namespace

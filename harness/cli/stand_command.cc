@@ -3,6 +3,7 @@
 // world are sane; the default suite of the set-up script until scenarios land.
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <iostream>
 
 #include "harness/cli/cli.h"
@@ -25,6 +26,7 @@ struct StandOptions {
   double push_max = 0;
   double push_interval_s = 1.0;
   bool table_i = false;
+  bool digest = false;
 };
 
 struct StandRow {
@@ -32,7 +34,24 @@ struct StandRow {
   sim::Termination end;
   double height_m = 0, expected_m = 0, drift_m = 0, limit_excess_rad = 0, wall_s = 0;
   double max_abs_waist_rad = NAN;
+  uint64_t digest = 1469598103934665603ULL;  // FNV-1a over every observed state
 };
+
+// Folds the raw bytes of a state into an FNV-1a hash: equal digests mean bit-identical runs.
+void Fold(uint64_t& h, const double* v, size_t n) {
+  const auto* b = reinterpret_cast<const unsigned char*>(v);
+  for (size_t i = 0; i < n * sizeof(double); ++i) h = (h ^ b[i]) * 1099511628211ULL;
+}
+
+void Fold(uint64_t& h, const sim::RobotState& s) {
+  Fold(h, s.p_WR.data(), 3);
+  Fold(h, s.q_WR.coeffs().data(), 4);
+  Fold(h, s.v_WB_W.data(), 3);
+  Fold(h, s.w_WB_W.data(), 3);
+  Fold(h, s.q.data(), s.q.size());
+  Fold(h, s.dq.data(), s.dq.size());
+  Fold(h, s.tau.data(), s.tau.size());
+}
 
 StandRow RunOne(const sim::RobotModel& model, const std::string& variant, const StandOptions& o) {
   sim::SimulationSpec spec;
@@ -54,7 +73,10 @@ StandRow RunOne(const sim::RobotModel& model, const std::string& variant, const 
   const Eigen::Vector3d p0 = s.state().p_WR;
   const auto hold = s.HoldDefaultPose();
   const int waist = model.JointIndex("waist");
-  StandRow row{model.spec.name, variant, {}, 0, model.spec.default_base_height_m, 0, 0, 0, NAN};
+  StandRow row;
+  row.robot = model.spec.name;
+  row.variant = variant;
+  row.expected_m = model.spec.default_base_height_m;
   const long steps = std::lround(o.duration_s / s.control_dt_s());
   double max_waist = 0;
   for (long k = 0; k < steps && !row.end.done(); ++k) {
@@ -66,6 +88,7 @@ StandRow RunOne(const sim::RobotModel& model, const std::string& variant, const 
           std::max({row.limit_excess_rad, st.q[j] - l.upper_rad, l.lower_rad - st.q[j]});
     }
     if (waist >= 0) max_waist = std::max(max_waist, std::abs(st.q[waist]));
+    Fold(row.digest, st);
   }
   if (!row.end.done()) row.end.status = sim::EpisodeStatus::kSurvived;
   const auto& st = s.state();
@@ -102,11 +125,16 @@ void AddStandCommand(CLI::App& app, const GlobalOptions& global, int& exit_code)
   cmd->add_option("--push-interval", o->push_interval_s, "seconds between pushes; 0: every step")
       ->capture_default_str();
   cmd->add_flag("--table-i", o->table_i, "apply the paper's Table I randomization");
+  cmd->add_flag("--digest", o->digest,
+                "add a column with a hash of every observed state (equal: bit-identical runs)");
   cmd->callback([&global, &exit_code, o] {
     std::vector<std::string> names =
         o->robots.empty() ? robots::ListRobots(global.robots_dir) : o->robots;
-    reports::TextTable t({"robot", "variant", "terrain", "status", "height m", "expected m",
-                          "drift m", "limit excess rad", "max |waist| rad", "wall s", "reason"});
+    std::vector<std::string> header = {
+        "robot",   "variant",          "terrain",         "status", "height m", "expected m",
+        "drift m", "limit excess rad", "max |waist| rad", "wall s", "reason"};
+    if (o->digest) header.push_back("digest");
+    reports::TextTable t(header);
     t.SetAlign(1, reports::TextTable::Align::kLeft);
     t.SetAlign(2, reports::TextTable::Align::kLeft);
     t.SetAlign(3, reports::TextTable::Align::kLeft);
@@ -117,19 +145,33 @@ void AddStandCommand(CLI::App& app, const GlobalOptions& global, int& exit_code)
       std::vector<std::string> variants;
       if (o->variants.empty()) {
         for (const auto& v : model.spec.variants) variants.push_back(v.name);
-      } else {
+      } else {  // a robot without a requested variant is skipped, not an error
         for (const auto& v : o->variants)
-          if (v == "default" || model.spec.Variant(v).name == v) variants.push_back(v);
+          for (const auto& known : model.spec.variants)
+            if (known.name == v) variants.push_back(v);
       }
       for (const auto& v : variants) {
         const StandRow r = RunOne(model, v, *o);
         all_survived &= r.end.status == sim::EpisodeStatus::kSurvived;
         using reports::Fmt;
-        t.AddRow({r.robot, r.variant, o->terrain, sim::ToString(r.end.status),
-                  Fmt("%.4f", r.height_m), Fmt("%.4f", r.expected_m), Fmt("%.4f", r.drift_m),
-                  Fmt("%.4f", std::max(0.0, r.limit_excess_rad)),
-                  std::isnan(r.max_abs_waist_rad) ? "-" : Fmt("%.4f", r.max_abs_waist_rad),
-                  Fmt("%.2f", r.wall_s), r.end.reason});
+        std::vector<std::string> cells = {
+            r.robot,
+            r.variant,
+            o->terrain,
+            sim::ToString(r.end.status),
+            Fmt("%.4f", r.height_m),
+            Fmt("%.4f", r.expected_m),
+            Fmt("%.4f", r.drift_m),
+            Fmt("%.4f", std::max(0.0, r.limit_excess_rad)),
+            std::isnan(r.max_abs_waist_rad) ? "-" : Fmt("%.4f", r.max_abs_waist_rad),
+            Fmt("%.2f", r.wall_s),
+            r.end.reason};
+        if (o->digest) {
+          char hex[20];
+          std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(r.digest));
+          cells.push_back(hex);
+        }
+        t.AddRow(std::move(cells));
       }
     }
     t.Print(std::cout);

@@ -27,7 +27,7 @@ struct SimulationSpec {
   std::vector<PushSpec> pushes;
   TerminationSpec termination;
   double spawn_clearance_m = 0.005;  // feet start this far above the highest ground below them
-  int solver_iterations = 20;
+  int solver_iterations = 10;
 };
 
 // RNG streams of an episode: each part draws from its own, so they never shift each other.

@@ -31,7 +31,7 @@ struct WorldOptions {
   double restitution = 0.0;         // ground restitution
   double added_base_mass_kg = 0.0;  // added to the root link's mass
   Eigen::Vector3d base_com_shift_m = Eigen::Vector3d::Zero();  // root COM shift, in R
-  int solver_iterations = 20;              // sequential-impulse iterations per step
+  int solver_iterations = 10;              // sequential-impulse iterations (Bullet default)
   Eigen::Vector3d gravity_W{0, 0, -9.81};  // m/s²
 };
 

@@ -1,0 +1,116 @@
+// End-to-end: runs the solobench binary and checks what it prints and returns.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <regex>
+#include <string>
+
+namespace {
+
+struct Result {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr together
+};
+
+Result RunSolobench(const std::string& args) {
+  const std::string cmd = std::string(SOLOBENCH_BINARY) + " " + args + " 2>&1";
+  Result r;
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return r;
+  std::array<char, 4096> buf;
+  size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.output.append(buf.data(), n);
+  const int status = pclose(p);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+// The digest column of a `stand --digest` table, one per row.
+std::vector<std::string> Digests(const std::string& table) {
+  std::vector<std::string> out;
+  const std::regex hex("([0-9a-f]{16})\\s*$");
+  std::smatch m;
+  size_t start = 0;
+  while (start < table.size()) {
+    size_t end = table.find('\n', start);
+    if (end == std::string::npos) end = table.size();
+    const std::string line = table.substr(start, end - start);
+    if (std::regex_search(line, m, hex)) out.push_back(m[1]);
+    start = end + 1;
+  }
+  return out;
+}
+
+TEST(Cli, HelpOnEverySubcommand) {
+  const Result top = RunSolobench("--help");
+  EXPECT_EQ(top.exit_code, 0);
+  for (const char* sub : {"robots", "stand", "bench"}) {
+    EXPECT_NE(top.output.find(sub), std::string::npos) << sub;
+    const Result r = RunSolobench(std::string(sub) + " --help");
+    EXPECT_EQ(r.exit_code, 0) << sub;
+    EXPECT_NE(r.output.find("Usage"), std::string::npos) << r.output;
+  }
+  EXPECT_NE(RunSolobench("stand --help").output.find("--terrain"), std::string::npos);
+}
+
+TEST(Cli, RobotsListsAllThree) {
+  const Result r = RunSolobench("robots");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const char* name : {"solo8", "solo9", "solo12"})
+    EXPECT_NE(r.output.find(name), std::string::npos) << name;
+  EXPECT_NE(r.output.find("default, fixed, free"), std::string::npos) << r.output;
+}
+
+TEST(Cli, UnknownRobotIsAClearError) {
+  const Result r = RunSolobench("robots nope");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("nope"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("solo9"), std::string::npos) << r.output;  // lists what exists
+}
+
+TEST(Cli, UnknownTerrainListsTheAllowedKinds) {
+  const Result r = RunSolobench("stand -r solo8 -t lava -d 0.1");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("unknown terrain kind \"lava\"; allowed: \"flat\", \"uneven\", "
+                          "\"steps\", \"ramp\", \"stairs\""),
+            std::string::npos)
+      << r.output;
+}
+
+TEST(Cli, StandIsBitIdenticalAcrossProcessesAndSeedsDiffer) {
+  const std::string args = "stand -r solo9 -v default -v free -t uneven --table-i -d 1 --digest ";
+  const Result a = RunSolobench(args + "-s 5");
+  const Result b = RunSolobench(args + "-s 5");
+  const Result c = RunSolobench(args + "-s 6");
+  ASSERT_EQ(a.exit_code, 0) << a.output;
+  const auto da = Digests(a.output), db = Digests(b.output), dc = Digests(c.output);
+  ASSERT_EQ(da.size(), 2u) << a.output;
+  EXPECT_EQ(da, db);
+  ASSERT_EQ(dc.size(), 2u);
+  EXPECT_NE(da[0], dc[0]);
+  EXPECT_NE(da[1], dc[1]);
+}
+
+TEST(Cli, StandReportsEveryVariantSurviving) {
+  const Result r = RunSolobench("stand -d 2");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  size_t survived = 0;
+  for (size_t p = r.output.find("survived"); p != std::string::npos;
+       p = r.output.find("survived", p + 1))
+    ++survived;
+  EXPECT_EQ(survived, 5u) << r.output;  // solo8, solo9 ×3, solo12
+}
+
+TEST(Cli, BenchPrintsBothLoops) {
+  const Result r =
+      RunSolobench("bench -r solo8 -t flat --seconds 0.2 --repeats 1 --memory-worlds 2");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("bare steps/s"), std::string::npos);
+  EXPECT_NE(r.output.find("harness/bare"), std::string::npos);
+  const std::regex row("solo8\\s+flat\\s+[0-9]+\\s+[0-9]+\\s+[0-9.]+\\s+[0-9.]+");
+  EXPECT_TRUE(std::regex_search(r.output, row)) << r.output;
+}
+
+}  // namespace
