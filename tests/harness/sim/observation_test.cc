@@ -1,0 +1,63 @@
+#include "harness/sim/observation.h"
+
+#include <gtest/gtest.h>
+
+namespace solobench::sim {
+namespace {
+
+const std::filesystem::path kRobots = std::filesystem::path(SOLOBENCH_SOURCE_DIR) / "robots";
+
+class ObservationTest : public ::testing::Test {
+ protected:
+  ObservationTest()
+      : model_(LoadRobotModel(kRobots, "solo12")),
+        world_(model_, WorldOptions{}, TerrainSpec{}, HeightField{}) {}
+
+  // Places the robot in the air, tilted and moving as one rigid body.
+  RobotState Place(const Eigen::Quaterniond& q_WR, const Eigen::Vector3d& v,
+                   const Eigen::Vector3d& w) {
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    X.linear() = q_WR.toRotationMatrix();
+    X.translation() = Eigen::Vector3d(0.1, 0.2, 1.0);
+    Eigen::VectorXd q(model_.num_dofs());
+    for (int j = 0; j < model_.num_dofs(); ++j) q[j] = model_.joints[j].default_rad;
+    world_.Reset(X, v, w, q, Eigen::VectorXd::Zero(model_.num_dofs()));
+    return Observe(world_);
+  }
+
+  RobotModel model_;
+  World world_;
+};
+
+TEST_F(ObservationTest, ProjectedGravityAndBaseFrameVelocities) {
+  const Eigen::Quaterniond q(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitX()));
+  const RobotState s = Place(q, Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0, 0, 0.5));
+  // rolled by 0.3 rad: gravity appears in the base frame's y–z plane
+  EXPECT_NEAR(s.gravity_R.x(), 0, 1e-12);
+  EXPECT_NEAR(s.gravity_R.y(), -std::sin(0.3), 1e-12);
+  EXPECT_NEAR(s.gravity_R.z(), -std::cos(0.3), 1e-12);
+  EXPECT_LT((s.v_WB_R - q.conjugate() * s.v_WB_W).norm(), 1e-12);
+  EXPECT_LT((s.w_WB_R - q.conjugate() * Eigen::Vector3d(0, 0, 0.5)).norm(), 1e-12);
+  EXPECT_NEAR(s.RollPitchYaw().x(), 0.3, 1e-12);
+  const Eigen::Vector4d xyzw = s.QuaternionXyzw();
+  EXPECT_NEAR(xyzw[0], std::sin(0.15), 1e-12);
+  EXPECT_NEAR(xyzw[3], std::cos(0.15), 1e-12);
+}
+
+TEST_F(ObservationTest, FootVelocitiesOfARigidMotion) {
+  const Eigen::Vector3d v(0.4, -0.2, 0.1), w(0.2, -0.3, 0.7);
+  const RobotState s = Place(Eigen::Quaterniond::Identity(), v, w);
+  ASSERT_EQ(s.p_WF.size(), 4u);
+  const Eigen::Vector3d p_com = world_.p_WBcm_W();
+  for (size_t f = 0; f < 4; ++f) {
+    const Eigen::Vector3d expected = v + w.cross(s.p_WF[f] - p_com);
+    EXPECT_LT((s.v_WF_W[f] - expected).norm(), 1e-12) << f;
+    EXPECT_FALSE(s.foot_contact[f]);  // in the air
+    EXPECT_EQ(s.foot_force_W[f].norm(), 0.0);
+  }
+  EXPECT_EQ(s.q.size(), 12);
+  EXPECT_EQ(s.tau.size(), 12);
+}
+
+}  // namespace
+}  // namespace solobench::sim
