@@ -15,6 +15,10 @@ option(SOLOBENCH_WERROR "Treat warnings as errors (on in CI)" OFF)
 option(SOLOBENCH_BUILD_TESTS "Build the GoogleTest suite" ON)
 
 add_compile_options(-Wall -Wextra)
+# GCC 12's -Wrestrict misfires on ordinary std::string concatenation (GCC bug 105329).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  add_compile_options(-Wno-restrict)
+endif()
 if(SOLOBENCH_WERROR)
   add_compile_options(-Werror)
 endif()

@@ -1,4 +1,7 @@
 add_subdirectory(sim)
+add_subdirectory(episode)
+add_subdirectory(scenario)
+add_subdirectory(run)
 add_subdirectory(cli)
 
 add_executable(solobench main.cc)

@@ -2,5 +2,10 @@
 file(GLOB CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 add_library(solobench_cli ${CLI_SOURCES})
 target_include_directories(solobench_cli PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(solobench_cli PUBLIC solobench_sim solobench_metrics solobench_reports
-                                      CLI11::CLI11 Threads::Threads)
+target_link_libraries(solobench_cli PUBLIC solobench_sim solobench_episode solobench_metrics
+                                      solobench_reports CLI11::CLI11 Threads::Threads)
+foreach(lib solobench_scenario solobench_run)
+  if(TARGET ${lib})
+    target_link_libraries(solobench_cli PUBLIC ${lib})
+  endif()
+endforeach()

@@ -1,15 +1,12 @@
 // `solobench bench`: physics throughput of the harness against a bare Bullet loop on the same
 // model, measured in the same run (the machines are noisy: compare ratios, not absolutes), and
 // memory per world. A benchmark prints figures; it is not a timed test.
-#include <BulletDynamics/Featherstone/btMultiBody.h>
-#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
-
-#include <malloc.h>
 #include <algorithm>
 #include <chrono>
 #include <iostream>
 #include <memory>
 
+#include "harness/cli/bench_util.h"
 #include "harness/cli/cli.h"
 #include "harness/sim/simulation.h"
 #include "metrics/statistics.h"
@@ -28,6 +25,8 @@ struct BenchOptions {
   int repeats = 5;
   int memory_worlds = 16;
   bool markdown = false;
+  bool episodes = false;
+  int episode_count = 4;
 };
 
 sim::SimulationSpec MakeSpec(const std::string& terrain) {
@@ -46,42 +45,6 @@ double HarnessStepsPerSecond(const sim::RobotModel& model, const sim::Simulation
   for (long k = 0; k < control_steps; ++k) s.ControlStep(hold);
   const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
   return control_steps * spec.decimation / wall;
-}
-
-// Bare loop: the same Bullet objects, stepped with an inline PD and nothing else.
-double BareStepsPerSecond(const sim::RobotModel& model, const sim::SimulationSpec& spec,
-                          double seconds) {
-  sim::Simulation s(model, spec, 7);
-  btMultiBody& mb = s.world().bullet_multibody();
-  btMultiBodyDynamicsWorld& world = s.world().bullet_world();
-  struct Dof {
-    int link;
-    double target, kp, kd, limit;
-  };
-  std::vector<Dof> dofs;
-  for (int j = 0; j < model.num_dofs(); ++j)
-    if (s.world().IsDof(j))
-      dofs.push_back({s.world().BulletDof(j), model.joints[j].default_rad,
-                      model.spec.standing_kp_Nm_per_rad, model.spec.standing_kd_Nm_s_per_rad,
-                      model.joints[j].actuator.TorqueLimit()});
-  const double dt = spec.physics_dt_s;
-  const long steps = std::lround(seconds / dt);
-  const auto t0 = Clock::now();
-  for (long k = 0; k < steps; ++k) {
-    for (const Dof& d : dofs) {
-      const double tau = d.kp * (d.target - mb.getJointPos(d.link)) - d.kd * mb.getJointVel(d.link);
-      mb.addJointTorque(d.link, std::clamp(tau, -d.limit, d.limit));
-    }
-    world.stepSimulation(dt, 0, dt);
-  }
-  const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
-  return steps / wall;
-}
-
-// Heap bytes in use (glibc): unlike RSS it falls when memory is freed, so deltas are exact.
-double HeapBytes() {
-  const struct mallinfo2 mi = mallinfo2();
-  return static_cast<double>(mi.uordblks + mi.hblkhd);
 }
 
 // Memory per world: heap grown by building n simulations and stepping each 0.5 s (contact
@@ -114,7 +77,17 @@ void AddBenchCommand(CLI::App& app, const GlobalOptions& global, int& exit_code)
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   cmd->add_flag("--markdown", o->markdown, "print a Markdown table");
+  cmd->add_flag("--episodes", o->episodes,
+                "episode throughput of the full harness (solo9, 15 s) with -j1 and -j2 instead");
+  cmd->add_option("--episode-count", o->episode_count, "episodes per worker count")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   cmd->callback([&global, &exit_code, o] {
+    if (o->episodes) {
+      RunEpisodeBench(global.robots_dir, o->terrains, o->episode_count, o->markdown);
+      exit_code = 0;
+      return;
+    }
     const auto names = o->robots.empty() ? robots::ListRobots(global.robots_dir) : o->robots;
     reports::TextTable t(
         {"robot", "terrain", "bare steps/s", "harness steps/s", "harness/bare", "MB/world"});

@@ -19,14 +19,14 @@ constexpr uint64_t SplitMix64(uint64_t& state) {
 }
 
 // A seed for (scenario seed, job index, stream...) that does not depend on thread or machine.
+// Each part is mixed into the full hash so far, so no two short tuples collide in practice.
 constexpr uint64_t DeriveSeed(std::initializer_list<uint64_t> parts) {
-  uint64_t state = 0x736f6c6f62656e63ULL;  // "solobenc"
-  uint64_t out = 0;
+  uint64_t h = 0x736f6c6f62656e63ULL;  // "solobenc"
   for (uint64_t p : parts) {
-    state ^= p;
-    out = SplitMix64(state);
+    uint64_t state = h ^ p;
+    h = SplitMix64(state);
   }
-  return out;
+  return h;
 }
 
 class Rng {

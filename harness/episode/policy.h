@@ -1,0 +1,56 @@
+// Policies: backends registered by name, each making a per-episode state and mapping the
+// observed state and the command to joint commands at the control rate.
+//
+// Backends here: "pd_hold" (hold the default pose with the robot's standing gains) and
+// "replay" (play back recorded joint targets, for tests). Trained and ONNX policies register
+// the same way.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "harness/episode/commands.h"
+#include "harness/sim/actuator.h"
+#include "harness/sim/observation.h"
+#include "harness/sim/robot_model.h"
+
+namespace solobench::episode {
+
+struct PolicySpec {
+  std::string backend = "pd_hold";  // registered backend name
+  std::string file;                 // backend's file (manifest, recording), relative paths are
+                                    // resolved against the scenario's folder
+  double kp_Nm_per_rad = 0;         // pd_hold / replay: 0 means the robot's standing gains
+  double kd_Nm_s_per_rad = 0;
+  nlohmann::ordered_json params = nlohmann::ordered_json::object();  // backend extras
+};
+
+// Per-episode mutable state of a policy (history, previous action).
+struct PolicyState {
+  virtual ~PolicyState() = default;
+};
+
+class Policy {
+ public:
+  virtual ~Policy() = default;
+  virtual std::string name() const = 0;
+  virtual std::unique_ptr<PolicyState> NewEpisode() const = 0;
+  // Fills `out` (one per joint, joint order). Must not keep references to its arguments.
+  virtual void Act(PolicyState& state, const sim::RobotState& observed,
+                   const CommandSample& command, std::vector<sim::JointCommand>* out) const = 0;
+};
+
+using PolicyFactory =
+    std::function<std::unique_ptr<Policy>(const PolicySpec&, const sim::RobotModel&)>;
+
+// Registers a backend; the built-in ones are registered on first use of MakePolicy.
+void RegisterPolicyBackend(const std::string& name, PolicyFactory factory);
+std::vector<std::string> PolicyBackendNames();
+// Throws std::invalid_argument listing the registered backends for an unknown name.
+std::unique_ptr<Policy> MakePolicy(const PolicySpec& spec, const sim::RobotModel& model);
+
+}  // namespace solobench::episode

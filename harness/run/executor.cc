@@ -1,0 +1,140 @@
+#include "harness/run/executor.h"
+
+#include <chrono>
+#include <condition_variable>
+#include <deque>
+#include <mutex>
+#include <thread>
+
+namespace solobench::run {
+
+RunResources LoadResources(const std::vector<EpisodeJob>& jobs,
+                           const std::filesystem::path& robots_dir) {
+  RunResources r;
+  for (const auto& job : jobs) {
+    auto& model = r.models[job.robot];
+    if (!model)
+      model = std::make_shared<const sim::RobotModel>(sim::LoadRobotModel(robots_dir, job.robot));
+    auto& policy = r.policies[{job.robot, job.policy_json}];
+    if (!policy) policy = episode::MakePolicy(job.spec.policy, *model);
+  }
+  return r;
+}
+
+metrics::EpisodeRecord RunJob(const EpisodeJob& job, const RunResources& resources,
+                              const std::atomic<bool>* cancel, bool* cancelled) {
+  metrics::EpisodeRecord rec;
+  rec.job_hash = job.hash;
+  rec.scenario = job.scenario;
+  rec.robot = job.robot;
+  rec.variant = job.variant;
+  rec.gait = job.gait;
+  rec.policy = job.policy;
+  rec.condition = job.condition;
+  rec.condition_label = job.condition_label;
+  rec.repeat = job.repeat;
+  rec.episode = job.episode;
+  rec.seed = job.seed;
+  *cancelled = false;
+  const auto t0 = std::chrono::steady_clock::now();
+  // the episode boundary: anything thrown inside becomes an `error` row, never a dead run
+  try {
+    const auto& model = *resources.models.at(job.robot);
+    const auto& policy = *resources.policies.at({job.robot, job.policy_json});
+    const episode::EpisodeOutcome out =
+        episode::RunEpisode(model, policy, job.spec, job.seed, cancel);
+    *cancelled = out.cancelled;
+    rec.status = sim::ToString(out.status);
+    rec.reason = out.reason;
+    rec.end_time_s = out.trajectory.end_time_s;
+    rec.metrics = out.metrics;
+  } catch (const std::exception& e) {
+    rec.status = sim::ToString(sim::EpisodeStatus::kError);
+    rec.reason = e.what();
+  }
+  rec.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return rec;
+}
+
+RunSummary RunJobs(const std::vector<EpisodeJob>& jobs, const RunResources& resources,
+                   ResultStore& store, int64_t run_id, const RunOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  RunSummary summary;
+  summary.jobs = jobs.size();
+  const std::set<std::string> done = store.FinishedHashes();
+  std::vector<const EpisodeJob*> todo;
+  for (const auto& j : jobs) {
+    if (done.count(j.hash))
+      ++summary.skipped;
+    else
+      todo.push_back(&j);
+  }
+
+  std::mutex mutex;
+  std::condition_variable ready;
+  std::deque<std::pair<metrics::EpisodeRecord, size_t>> finished;  // guarded by mutex
+  std::atomic<size_t> next{0};
+  int running = std::max(1, options.threads);
+  // workers and episodes poll `stop`; the loop below raises it on Ctrl-C or a store failure
+  auto cancelled = [&] { return options.cancel && options.cancel->load(); };
+  std::atomic<bool> stop{cancelled()};
+
+  std::vector<std::thread> workers;
+  for (int w = 0; w < std::max(1, options.threads); ++w) {
+    workers.emplace_back([&] {
+      for (size_t i; !stop.load() && !cancelled() && (i = next.fetch_add(1)) < todo.size();) {
+        bool dropped = false;
+        metrics::EpisodeRecord rec = RunJob(*todo[i], resources, &stop, &dropped);
+        if (dropped) break;  // cut short by Ctrl-C: incomplete, not stored
+        std::lock_guard<std::mutex> lock(mutex);
+        finished.emplace_back(std::move(rec), todo[i]->index);
+        ready.notify_one();
+      }
+      std::lock_guard<std::mutex> lock(mutex);
+      --running;
+      ready.notify_one();
+    });
+  }
+
+  std::unique_ptr<Progress> progress;
+  if (options.progress)
+    progress = std::make_unique<Progress>(todo.size(), *options.progress, options.interactive);
+  std::exception_ptr store_error;
+  for (;;) {
+    std::vector<metrics::EpisodeRecord> batch;
+    std::vector<size_t> indices;
+    bool all_stopped;
+    {
+      std::unique_lock<std::mutex> lock(mutex);
+      ready.wait_for(lock, std::chrono::milliseconds(250),
+                     [&] { return !finished.empty() || running == 0; });
+      while (!finished.empty()) {
+        batch.push_back(std::move(finished.front().first));
+        indices.push_back(finished.front().second);
+        finished.pop_front();
+      }
+      all_stopped = running == 0;
+    }
+    if (!batch.empty() && !store_error) {
+      try {
+        store.Insert(run_id, batch, indices);
+      } catch (...) {
+        store_error = std::current_exception();  // stop the workers, then report it
+        stop = true;
+      }
+      summary.finished += batch.size();
+      for (const auto& r : batch) summary.not_survived += r.status != "survived";
+    }
+    if (cancelled()) stop = true;
+    if (progress) progress->Update(summary.finished, summary.not_survived);
+    if (all_stopped && batch.empty()) break;
+  }
+  for (auto& t : workers) t.join();
+  summary.interrupted = cancelled() && summary.finished + summary.skipped < jobs.size();
+  summary.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (progress) progress->Finish(summary.finished, summary.not_survived, summary.interrupted);
+  if (store_error) std::rethrow_exception(store_error);
+  return summary;
+}
+
+}  // namespace solobench::run

@@ -1,0 +1,58 @@
+// Executor: runs episode jobs on a thread pool and streams their records into the store.
+//
+// Workers take jobs in index order from a shared counter; the calling thread is the only one
+// that touches the store (SQLite connections are not shared across threads) and prints
+// progress. Results do not depend on the thread count: each job carries its own seed.
+#pragma once
+
+#include <atomic>
+#include <map>
+#include <memory>
+#include <ostream>
+#include <vector>
+
+#include "harness/episode/policy.h"
+#include "harness/run/job.h"
+#include "harness/run/progress.h"
+#include "harness/run/result_store.h"
+
+namespace solobench::run {
+
+// Models and policies shared (const) by all workers.
+struct RunResources {
+  std::map<std::string, std::shared_ptr<const sim::RobotModel>> models;  // by robot name
+  // by (robot, policy_json): a Policy is const and keeps per-episode state elsewhere
+  std::map<std::pair<std::string, std::string>, std::shared_ptr<const episode::Policy>> policies;
+};
+
+// Loads every model and policy the jobs name. Throws on a bad model or policy, before any
+// episode runs (a bad file should fail in the first second, not at episode 1000).
+RunResources LoadResources(const std::vector<EpisodeJob>& jobs,
+                           const std::filesystem::path& robots_dir);
+
+struct RunOptions {
+  int threads = 1;
+  const std::atomic<bool>* cancel = nullptr;  // Ctrl-C: stop taking jobs, drop in-flight ones
+  std::ostream* progress = nullptr;           // null: silent
+  bool interactive = false;
+};
+
+struct RunSummary {
+  size_t jobs = 0;      // in the list given
+  size_t skipped = 0;   // already in the store (resume)
+  size_t finished = 0;  // stored by this run
+  size_t not_survived = 0;
+  bool interrupted = false;
+  double wall_s = 0;
+};
+
+// Runs every job whose hash is not yet in `store`; returns what happened. An episode that
+// throws becomes an `error` row with the message; the run goes on.
+RunSummary RunJobs(const std::vector<EpisodeJob>& jobs, const RunResources& resources,
+                   ResultStore& store, int64_t run_id, const RunOptions& options);
+
+// The record of a finished episode (no store involved), for tests and single runs.
+metrics::EpisodeRecord RunJob(const EpisodeJob& job, const RunResources& resources,
+                              const std::atomic<bool>* cancel, bool* cancelled);
+
+}  // namespace solobench::run

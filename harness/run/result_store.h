@@ -1,0 +1,51 @@
+// ResultStore: the run's SQLite file (results.sqlite), one row per episode keyed by job hash.
+//
+// Rows are written in transactions as episodes finish, in WAL mode, so a killed run loses at
+// most the episodes in flight and a resumed run (FinishedHashes) redoes none twice: the primary
+// key refuses a second row for a hash. Metrics are real columns, one per catalogue metric (NaN is
+// stored as NULL, SQLite's "no value"); doubles round-trip bit for bit.
+#pragma once
+
+#include <filesystem>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "metrics/record.h"
+
+struct sqlite3;
+
+namespace solobench::run {
+
+class ResultStore {
+ public:
+  // Opens or creates the file and its tables; throws naming the file on failure.
+  explicit ResultStore(const std::filesystem::path& path);
+  ~ResultStore();
+  ResultStore(const ResultStore&) = delete;
+  ResultStore& operator=(const ResultStore&) = delete;
+
+  // Starts a run row with its provenance (JSON text) and command line; returns its id.
+  int64_t BeginRun(const std::string& command_line, const std::string& provenance_json,
+                   size_t jobs);
+  void EndRun(int64_t run_id, const std::string& status);
+
+  // Writes the records in one transaction. A hash already stored is an error (no doubles).
+  void Insert(int64_t run_id, const std::vector<metrics::EpisodeRecord>& records,
+              const std::vector<size_t>& job_indices);
+
+  std::set<std::string> FinishedHashes() const;
+  // Every episode row, ordered by job index then hash.
+  std::vector<metrics::EpisodeRecord> Records() const;
+  // Provenance JSON of every run, oldest first.
+  std::vector<std::string> RunProvenance() const;
+  const std::filesystem::path& path() const { return path_; }
+
+ private:
+  void Exec(const std::string& sql) const;
+  std::filesystem::path path_;
+  sqlite3* db_ = nullptr;
+  std::vector<std::string> metric_columns_;
+};
+
+}  // namespace solobench::run

@@ -1,0 +1,151 @@
+#include "metrics/metric.h"
+
+#include <algorithm>
+#include <limits>
+
+#include "metrics/energy.h"
+#include "metrics/gait.h"
+#include "metrics/posture.h"
+#include "metrics/slip.h"
+#include "metrics/survival.h"
+#include "metrics/tracking.h"
+#include "metrics/turning.h"
+#include "metrics/waist.h"
+
+namespace solobench::metrics {
+
+namespace {
+constexpr Direction kHigher = Direction::kHigherIsBetter;
+constexpr Direction kLower = Direction::kLowerIsBetter;
+constexpr Direction kNeither = Direction::kNeither;
+constexpr double kNaN() { return std::numeric_limits<double>::quiet_NaN(); }
+}  // namespace
+
+const char* ToString(Direction d) {
+  switch (d) {
+    case Direction::kHigherIsBetter:
+      return "higher";
+    case Direction::kLowerIsBetter:
+      return "lower";
+    case Direction::kNeither:
+      return "neither";
+  }
+  return "neither";
+}
+
+const std::vector<MetricInfo>& MetricCatalog() {
+  // "window" below is the steady window [steady_start_s, end]
+  static const std::vector<MetricInfo> catalog = {
+      // survival
+      {"survived", "", kHigher,
+       "1 if the episode reached its time limit, else 0 (mean: survival rate)"},
+      {"end_time_s", "s", kHigher, "simulated time when the episode ended"},
+      // tracking
+      {"yaw_rate_cmd_mean_rad_s", "rad/s", kNeither, "mean commanded yaw rate over the window"},
+      {"yaw_rate_mean_rad_s", "rad/s", kNeither, "mean actual yaw rate (world z) over the window"},
+      {"yaw_rate_mae_rad_s", "rad/s", kLower, "mean |actual − commanded| yaw rate over the window"},
+      {"yaw_rate_rmse_rad_s", "rad/s", kLower,
+       "RMS of actual − commanded yaw rate over the window"},
+      {"forward_speed_cmd_mean_m_s", "m/s", kNeither,
+       "mean commanded forward speed over the window"},
+      {"forward_speed_mean_m_s", "m/s", kNeither,
+       "mean base speed along its heading over the window"},
+      {"forward_speed_mae_m_s", "m/s", kLower,
+       "mean |actual − commanded| forward speed over the window"},
+      {"forward_speed_rmse_m_s", "m/s", kLower,
+       "RMS of actual − commanded forward speed over the window"},
+      // turning
+      {"turning_radius_m", "m", kNeither,
+       "radius of the circle fitted to the base xy path over the window; inf if straight"},
+      {"turning_curvature_1_m", "1/m", kNeither,
+       "signed 1/radius of that circle, + turning left, 0 if straight"},
+      {"turning_fit_rms_m", "m", kLower,
+       "RMS distance of the base path from the fitted circle (line if straight)"},
+      // posture
+      {"base_roll_rms_rad", "rad", kLower, "RMS base roll over the window"},
+      {"base_pitch_rms_rad", "rad", kLower, "RMS base pitch over the window"},
+      // slip
+      {"foot_slip_m_s", "m/s", kLower, "mean horizontal speed of feet in contact over the window"},
+      // energy
+      {"mech_power_mean_w", "W", kLower, "mean of Σ|τ·q̇| over the joints over the window"},
+      {"distance_xy_m", "m", kNeither, "length of the base xy path over the window"},
+      {"cost_of_transport", "", kLower, "∫Σ|τ·q̇|dt / (m g · xy distance) over the window"},
+      // waist
+      {"waist_angle_rms_rad", "rad", kNeither,
+       "RMS waist angle over the window (robots with a waist)"},
+      {"waist_angle_range_rad", "rad", kNeither,
+       "max − min waist angle over the window (robots with a waist)"},
+      // gait
+      {"gait_code", "", kNeither,
+       "contact pattern: 0 unknown, 1 stand, 2 trot, 3 bound, 4 pace, 5 walk, 6 pronk"},
+      {"gait_period_s", "s", kNeither, "touchdown-to-touchdown time of a foot over the window"},
+      {"duty_factor_fl", "", kNeither, "fraction of the cycle the FL foot is in contact"},
+      {"duty_factor_fr", "", kNeither, "fraction of the cycle the FR foot is in contact"},
+      {"duty_factor_hl", "", kNeither, "fraction of the cycle the HL foot is in contact"},
+      {"duty_factor_hr", "", kNeither, "fraction of the cycle the HR foot is in contact"},
+      {"phase_offset_fr_cycle", "cycle", kNeither, "FR touchdown phase after FL's, in [0, 1)"},
+      {"phase_offset_hl_cycle", "cycle", kNeither, "HL touchdown phase after FL's, in [0, 1)"},
+      {"phase_offset_hr_cycle", "cycle", kNeither, "HR touchdown phase after FL's, in [0, 1)"},
+  };
+  return catalog;
+}
+
+const MetricInfo* FindMetric(const std::string& name) {
+  const auto& catalog = MetricCatalog();
+  const auto it = std::find_if(catalog.begin(), catalog.end(),
+                               [&name](const MetricInfo& m) { return m.name == name; });
+  return it == catalog.end() ? nullptr : &*it;
+}
+
+std::map<std::string, double> ComputeMetrics(const Trajectory& trajectory,
+                                             const MetricOptions& options) {
+  const double start = options.steady_start_s;
+  std::map<std::string, double> m;
+
+  m["survived"] = Survived(trajectory);
+  m["end_time_s"] = EndTime(trajectory);
+
+  const TrackingMetrics tracking = ComputeTracking(trajectory, start);
+  m["yaw_rate_cmd_mean_rad_s"] = tracking.yaw_rate_rad_s.commanded_mean;
+  m["yaw_rate_mean_rad_s"] = tracking.yaw_rate_rad_s.actual_mean;
+  m["yaw_rate_mae_rad_s"] = tracking.yaw_rate_rad_s.mae;
+  m["yaw_rate_rmse_rad_s"] = tracking.yaw_rate_rad_s.rmse;
+  m["forward_speed_cmd_mean_m_s"] = tracking.forward_speed_m_s.commanded_mean;
+  m["forward_speed_mean_m_s"] = tracking.forward_speed_m_s.actual_mean;
+  m["forward_speed_mae_m_s"] = tracking.forward_speed_m_s.mae;
+  m["forward_speed_rmse_m_s"] = tracking.forward_speed_m_s.rmse;
+
+  const TurningMetrics turning = ComputeTurning(trajectory, start);
+  m["turning_radius_m"] = turning.radius_m;
+  m["turning_curvature_1_m"] = turning.curvature_1_m;
+  m["turning_fit_rms_m"] = turning.fit_rms_m;
+
+  const PostureMetrics posture = ComputePosture(trajectory, start);
+  m["base_roll_rms_rad"] = posture.roll_rms_rad;
+  m["base_pitch_rms_rad"] = posture.pitch_rms_rad;
+
+  m["foot_slip_m_s"] = FootSlip(trajectory, start);
+
+  const EnergyMetrics energy = ComputeEnergy(trajectory, start);
+  m["mech_power_mean_w"] = energy.mean_power_w;
+  m["distance_xy_m"] = energy.distance_xy_m;
+  m["cost_of_transport"] = energy.cost_of_transport;
+
+  const WaistMetrics waist = ComputeWaist(trajectory, start);
+  m["waist_angle_rms_rad"] = waist.angle_rms_rad;
+  m["waist_angle_range_rad"] = waist.angle_range_rad;
+
+  const GaitPattern gait = AnalyzeGait(trajectory, start);
+  m["gait_code"] = gait.analyzed ? static_cast<double>(gait.type) : kNaN();
+  m["gait_period_s"] = gait.period_s;
+  m["duty_factor_fl"] = gait.duty_factor[0];
+  m["duty_factor_fr"] = gait.duty_factor[1];
+  m["duty_factor_hl"] = gait.duty_factor[2];
+  m["duty_factor_hr"] = gait.duty_factor[3];
+  m["phase_offset_fr_cycle"] = gait.phase_offset_cycle[1];
+  m["phase_offset_hl_cycle"] = gait.phase_offset_cycle[2];
+  m["phase_offset_hr_cycle"] = gait.phase_offset_cycle[3];
+  return m;
+}
+
+}  // namespace solobench::metrics

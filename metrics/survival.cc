@@ -1,0 +1,11 @@
+#include "metrics/survival.h"
+
+namespace solobench::metrics {
+
+double Survived(const Trajectory& trajectory) {
+  return trajectory.status == "survived" ? 1.0 : 0.0;
+}
+
+double EndTime(const Trajectory& trajectory) { return trajectory.end_time_s; }
+
+}  // namespace solobench::metrics

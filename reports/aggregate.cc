@@ -1,0 +1,264 @@
+#include "reports/aggregate.h"
+
+#include <algorithm>
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <stdexcept>
+
+#include "metrics/statistics.h"
+
+namespace solobench::reports {
+
+namespace {
+
+const char* const kColumns[] = {"job_hash", "scenario",  "robot",           "variant", "gait",
+                                "policy",   "condition", "condition_label", "repeat",  "episode",
+                                "seed",     "status",    "reason"};
+
+std::string Join(const std::vector<std::string>& parts, const std::string& sep) {
+  std::string out;
+  for (size_t i = 0; i < parts.size(); ++i) out += (i ? sep : "") + parts[i];
+  return out;
+}
+
+std::string ConditionValue(const std::string& condition, const std::string& path) {
+  const auto json = nlohmann::json::parse(condition, nullptr, /*allow_exceptions=*/false);
+  if (json.is_discarded())
+    throw std::invalid_argument("RecordColumn: condition is not JSON: '" + condition + "'");
+  const nlohmann::json* node = &json;
+  size_t start = 0;
+  while (true) {
+    const size_t dot = path.find('.', start);
+    const std::string key = path.substr(start, dot == std::string::npos ? dot : dot - start);
+    if (!node->is_object() || !node->contains(key)) return "";
+    node = &(*node)[key];
+    if (dot == std::string::npos) break;
+    start = dot + 1;
+  }
+  return node->is_string() ? node->get<std::string>() : node->dump();
+}
+
+// A number starting at s[i] (a digit): digits with an optional ".digits" fraction.
+double ReadNumber(const std::string& s, size_t& i) {
+  const size_t start = i;
+  while (i < s.size() && std::isdigit(static_cast<unsigned char>(s[i]))) ++i;
+  if (i + 1 < s.size() && s[i] == '.' && std::isdigit(static_cast<unsigned char>(s[i + 1]))) {
+    ++i;
+    while (i < s.size() && std::isdigit(static_cast<unsigned char>(s[i]))) ++i;
+  }
+  double value = 0;
+  std::from_chars(s.data() + start, s.data() + i, value);  // locale-independent
+  return value;
+}
+
+bool IsDigit(const std::string& s, size_t i) {
+  return i < s.size() && std::isdigit(static_cast<unsigned char>(s[i]));
+}
+
+struct GroupLess {
+  bool operator()(const std::vector<std::string>& a, const std::vector<std::string>& b) const {
+    return std::lexicographical_compare(a.begin(), a.end(), b.begin(), b.end(), NaturalLess);
+  }
+};
+
+void CountStatus(const std::string& status, StatusCounts& counts) {
+  if (status == "survived")
+    ++counts.survived;
+  else if (status == "fell")
+    ++counts.fell;
+  else if (status == "diverged")
+    ++counts.diverged;
+  else if (status == "error")
+    ++counts.error;
+  else
+    ++counts.other;
+}
+
+AggregateRow Summarise(const std::vector<const metrics::EpisodeRecord*>& group,
+                       const std::vector<metrics::MetricInfo>& infos,
+                       const BootstrapOptions& bootstrap) {
+  AggregateRow row;
+  row.episodes = static_cast<int>(group.size());
+  row.bootstrap = bootstrap;
+
+  // survival: per-repeat rates for the paper's ±, per-episode indicators for the bootstrap
+  std::map<int, std::pair<int, int>> by_repeat;  // repeat -> (survived, episodes)
+  std::vector<double> survived_pct;
+  for (const auto* r : group) {
+    CountStatus(r->status, row.status);
+    const bool survived = r->status == "survived";
+    auto& [ok, n] = by_repeat[r->repeat];
+    ok += survived;
+    ++n;
+    survived_pct.push_back(survived ? 100.0 : 0.0);
+  }
+  std::vector<double> repeat_pct;
+  for (const auto& [repeat, counts] : by_repeat)
+    repeat_pct.push_back(100.0 * counts.first / counts.second);
+  row.repeats = static_cast<int>(repeat_pct.size());
+  row.survival_mean_pct = metrics::Mean(repeat_pct);
+  row.survival_std_pct = metrics::StdDev(repeat_pct);
+  row.survival_ci_pct = BootstrapMeanInterval(survived_pct, bootstrap);
+
+  for (const auto& info : infos) {
+    MetricSummary m;
+    m.info = info;
+    std::vector<double> values;
+    for (const auto* r : group) {
+      const auto it = r->metrics.find(info.name);
+      if (it == r->metrics.end() || std::isnan(it->second))
+        ++m.nan_count;
+      else
+        values.push_back(it->second);
+    }
+    m.count = static_cast<int>(values.size());
+    m.mean = metrics::Mean(values);
+    m.std = metrics::StdDev(values);
+    m.median = metrics::Median(values);
+    m.mean_ci = BootstrapMeanInterval(values, bootstrap);
+    row.metrics.push_back(std::move(m));
+  }
+  return row;
+}
+
+}  // namespace
+
+const std::string& AggregateRow::Key(const std::string& column) const {
+  for (const auto& [name, value] : keys)
+    if (name == column) return value;
+  std::vector<std::string> names;
+  for (const auto& key : keys) names.push_back(key.first);
+  throw std::invalid_argument("AggregateRow: no group column '" + column + "'; it has [" +
+                              Join(names, ", ") + "]");
+}
+
+bool AggregateRow::HasKey(const std::string& column) const {
+  return std::any_of(keys.begin(), keys.end(), [&](const auto& k) { return k.first == column; });
+}
+
+const MetricSummary* AggregateRow::FindMetric(const std::string& name) const {
+  for (const auto& m : metrics)
+    if (m.info.name == name) return &m;
+  return nullptr;
+}
+
+std::string RecordColumn(const metrics::EpisodeRecord& r, const std::string& column) {
+  if (column == "job_hash") return r.job_hash;
+  if (column == "scenario") return r.scenario;
+  if (column == "robot") return r.robot;
+  if (column == "variant") return r.variant;
+  if (column == "gait") return r.gait;
+  if (column == "policy") return r.policy;
+  if (column == "condition") return r.condition;
+  if (column == "condition_label") return r.condition_label;
+  if (column == "repeat") return std::to_string(r.repeat);
+  if (column == "episode") return std::to_string(r.episode);
+  if (column == "seed") return std::to_string(r.seed);
+  if (column == "status") return r.status;
+  if (column == "reason") return r.reason;
+  const std::string prefix = "condition.";
+  if (column.size() > prefix.size() && column.compare(0, prefix.size(), prefix) == 0)
+    return ConditionValue(r.condition, column.substr(prefix.size()));
+  throw std::invalid_argument("RecordColumn: unknown column '" + column + "'; expected one of [" +
+                              Join({std::begin(kColumns), std::end(kColumns)}, ", ") +
+                              "] or condition.KEY");
+}
+
+std::vector<AggregateRow> GroupBy(const std::vector<metrics::EpisodeRecord>& records,
+                                  const AggregateOptions& options) {
+  // metric list: the caller's, or every name present, so all rows have the same columns
+  std::vector<metrics::MetricInfo> infos = options.metrics;
+  if (infos.empty()) {
+    std::set<std::string> names;
+    for (const auto& r : records)
+      for (const auto& [name, value] : r.metrics) names.insert(name);
+    for (const auto& name : names) infos.push_back({name, "", metrics::Direction::kNeither, ""});
+  }
+
+  std::map<std::vector<std::string>, std::vector<const metrics::EpisodeRecord*>, GroupLess> groups;
+  for (const auto& r : records) {
+    std::vector<std::string> key;
+    for (const auto& column : options.group_by) key.push_back(RecordColumn(r, column));
+    groups[key].push_back(&r);
+  }
+
+  std::vector<AggregateRow> rows;
+  for (const auto& [key, group] : groups) {
+    AggregateRow row = Summarise(group, infos, options.bootstrap);
+    for (size_t i = 0; i < key.size(); ++i) row.keys.emplace_back(options.group_by[i], key[i]);
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+std::vector<std::string> GroupColumns(const std::vector<AggregateRow>& rows) {
+  std::vector<std::string> columns;
+  if (rows.empty()) return columns;
+  for (const auto& key : rows.front().keys) columns.push_back(key.first);
+  for (const auto& row : rows) {
+    std::vector<std::string> these;
+    for (const auto& key : row.keys) these.push_back(key.first);
+    if (these != columns)
+      throw std::invalid_argument("GroupColumns: rows mix groupings [" + Join(columns, ", ") +
+                                  "] and [" + Join(these, ", ") + "]");
+  }
+  return columns;
+}
+
+std::string DefaultTitle(const std::vector<AggregateRow>& rows) {
+  const auto columns = GroupColumns(rows);
+  return columns.empty() ? "all episodes" : "by " + Join(columns, ", ");
+}
+
+bool NaturalLess(const std::string& a, const std::string& b) {
+  size_t i = 0, j = 0;
+  while (i < a.size() && j < b.size()) {
+    if (IsDigit(a, i) && IsDigit(b, j)) {
+      const double x = ReadNumber(a, i), y = ReadNumber(b, j);
+      if (x != y) return x < y;
+    } else {
+      if (a[i] != b[j]) return static_cast<unsigned char>(a[i]) < static_cast<unsigned char>(b[j]);
+      ++i;
+      ++j;
+    }
+  }
+  if ((i < a.size()) != (j < b.size())) return j < b.size();  // a prefix sorts first
+  return a < b;  // equal by value ("01" vs "1"): fall back so the order stays strict
+}
+
+uint64_t SplitMix64::Next() {
+  uint64_t z = (state_ += 0x9e3779b97f4a7c15ULL);
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
+}
+
+uint64_t SplitMix64::Below(uint64_t n) {
+  __extension__ using u128 = unsigned __int128;
+  return static_cast<uint64_t>((static_cast<u128>(Next()) * n) >> 64);
+}
+
+Interval BootstrapMeanInterval(const std::vector<double>& x, const BootstrapOptions& options) {
+  if (options.resamples < 1)
+    throw std::invalid_argument("BootstrapMeanInterval: resamples must be >= 1, got " +
+                                std::to_string(options.resamples));
+  if (!(options.confidence > 0 && options.confidence < 1))
+    throw std::invalid_argument("BootstrapMeanInterval: confidence must be in (0, 1), got " +
+                                std::to_string(options.confidence));
+  if (x.empty()) return {};
+  SplitMix64 rng(options.seed);
+  std::vector<double> means(static_cast<size_t>(options.resamples));
+  for (double& mean : means) {
+    double sum = 0;
+    for (size_t k = 0; k < x.size(); ++k) sum += x[rng.Below(x.size())];
+    mean = sum / static_cast<double>(x.size());
+  }
+  const double tail = (1 - options.confidence) / 2;
+  return {metrics::Quantile(means, tail), metrics::Quantile(means, 1 - tail)};
+}
+
+}  // namespace solobench::reports

@@ -1,0 +1,121 @@
+#include "reports/csv_reporter.h"
+
+#include <set>
+
+namespace solobench::reports {
+
+namespace {
+
+const char* const kProvenanceColumns[] = {"schema_version", "solobench_version", "git_commit"};
+
+// Metric columns are "<name>_<statistic>"; names end in their unit, statistics come last.
+const char* const kMetricStatistics[] = {"mean",    "std",   "median",   "ci_low",
+                                         "ci_high", "count", "nan_count"};
+
+}  // namespace
+
+std::string CsvField(const std::string& field) {
+  if (field.find_first_of(",\"\r\n") == std::string::npos) return field;
+  std::string out = "\"";
+  for (char c : field) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
+void CsvReporter::OnBegin(const RunContext& context) {
+  if (options_.provenance_columns)
+    provenance_ = {std::to_string(context.schema_version), context.solobench_version,
+                   context.git_commit + (context.git_dirty ? "-dirty" : "")};
+}
+
+void CsvReporter::Header(const std::vector<std::string>& columns) {
+  std::vector<std::string> header;
+  if (options_.provenance_columns)
+    header.assign(std::begin(kProvenanceColumns), std::end(kProvenanceColumns));
+  header.insert(header.end(), columns.begin(), columns.end());
+  if (header_.empty()) {
+    header_ = header;
+    std::string line;
+    for (size_t i = 0; i < header.size(); ++i) line += (i ? "," : "") + CsvField(header[i]);
+    out_ << line << "\r\n";
+  } else if (header != header_) {
+    throw std::logic_error(
+        "CsvReporter: a stream holds one table and this one has other columns; use one "
+        "CsvReporter per grouping");
+  }
+}
+
+void CsvReporter::Line(std::vector<std::string> cells) {
+  cells.insert(cells.begin(), provenance_.begin(), provenance_.end());
+  std::string line;
+  for (size_t i = 0; i < cells.size(); ++i) line += (i ? "," : "") + CsvField(cells[i]);
+  out_ << line << "\r\n";  // RFC 4180 ends lines with CRLF
+}
+
+void CsvReporter::OnAdd(const std::vector<AggregateRow>& rows, const std::string& /*title*/) {
+  if (rows.empty()) return;  // no header to check an empty table against
+  std::vector<std::string> columns = GroupColumns(rows);
+  for (const char* c :
+       {"episodes", "repeats", "survived", "fell", "diverged", "error", "other",
+        "survival_mean_pct", "survival_std_pct", "survival_ci_low_pct", "survival_ci_high_pct"})
+    columns.push_back(c);
+  for (const auto& m : rows.front().metrics)
+    for (const char* s : kMetricStatistics) columns.push_back(m.info.name + "_" + s);
+  Header(columns);
+
+  for (const auto& row : rows) {
+    std::vector<std::string> cells;
+    for (const auto& key : row.keys) cells.push_back(key.second);
+    for (int n : {row.episodes, row.repeats, row.status.survived, row.status.fell,
+                  row.status.diverged, row.status.error, row.status.other})
+      cells.push_back(std::to_string(n));
+    for (double v : {row.survival_mean_pct, row.survival_std_pct, row.survival_ci_pct.low,
+                     row.survival_ci_pct.high})
+      cells.push_back(FormatFull(v));
+    for (const auto& m : row.metrics) {
+      for (double v : {m.mean, m.std, m.median, m.mean_ci.low, m.mean_ci.high})
+        cells.push_back(FormatFull(v));
+      cells.push_back(std::to_string(m.count));
+      cells.push_back(std::to_string(m.nan_count));
+    }
+    Line(std::move(cells));
+  }
+}
+
+void CsvReporter::OnRecords(const std::vector<metrics::EpisodeRecord>& records) {
+  if (records.empty()) return;
+  // the union of metric names, so a record lacking one gets an empty cell, not a shifted row
+  std::set<std::string> names;
+  for (const auto& r : records)
+    for (const auto& [name, value] : r.metrics) names.insert(name);
+  std::vector<std::string> columns = {"job_hash", "scenario",   "robot",     "variant",
+                                      "gait",     "policy",     "condition", "condition_label",
+                                      "repeat",   "episode",    "seed",      "status",
+                                      "reason",   "end_time_s", "wall_s"};
+  columns.insert(columns.end(), names.begin(), names.end());
+  Header(columns);
+
+  for (const auto& r : records) {
+    std::vector<std::string> cells = {r.job_hash,
+                                      r.scenario,
+                                      r.robot,
+                                      r.variant,
+                                      r.gait,
+                                      r.policy,
+                                      r.condition,
+                                      r.condition_label,
+                                      std::to_string(r.repeat),
+                                      std::to_string(r.episode),
+                                      std::to_string(r.seed),
+                                      r.status,
+                                      r.reason,
+                                      FormatFull(r.end_time_s),
+                                      FormatFull(r.wall_s)};
+    for (const auto& name : names) {
+      const auto it = r.metrics.find(name);
+      cells.push_back(it == r.metrics.end() ? "" : FormatFull(it->second));
+    }
+    Line(std::move(cells));
+  }
+}
+
+}  // namespace solobench::reports

@@ -1,0 +1,132 @@
+#include "reports/json_reporter.h"
+
+namespace solobench::reports {
+
+namespace {
+
+using nlohmann::ordered_json;
+
+// nlohmann writes NaN as null already; being explicit keeps that from depending on a setting
+ordered_json Number(double value) { return std::isfinite(value) ? ordered_json(value) : nullptr; }
+
+// metric.h declares ToString(Direction), but the JSON words are part of this schema
+const char* DirectionName(metrics::Direction d) {
+  switch (d) {
+    case metrics::Direction::kHigherIsBetter:
+      return "higher";
+    case metrics::Direction::kLowerIsBetter:
+      return "lower";
+    case metrics::Direction::kNeither:
+      break;
+  }
+  return "neither";
+}
+
+ordered_json Bootstrap(const BootstrapOptions& b) {
+  ordered_json j;
+  j["method"] = "percentile, resampling episodes, SplitMix64 restarted per interval";
+  j["resamples"] = b.resamples;
+  j["seed"] = b.seed;
+  j["confidence"] = b.confidence;
+  return j;
+}
+
+}  // namespace
+
+ordered_json ToJson(const RunContext& c) {
+  ordered_json j;
+  j["solobench_version"] = c.solobench_version;
+  j["git_commit"] = c.git_commit;
+  j["git_dirty"] = c.git_dirty;
+  j["build_type"] = c.build_type;
+  j["compiler"] = c.compiler;
+  j["host"] = c.host;
+  j["start_time_utc"] = c.start_time_utc;
+  j["command_line"] = c.command_line;
+  j["scenarios"] = ordered_json::array();
+  for (const auto& s : c.scenarios) j["scenarios"].push_back({{"name", s.name}, {"hash", s.hash}});
+  j["seeds"] = c.seeds;
+  return j;
+}
+
+ordered_json ToJson(const AggregateRow& row) {
+  ordered_json j;
+  j["keys"] = ordered_json::object();
+  for (const auto& [column, value] : row.keys) j["keys"][column] = value;
+  j["episodes"] = row.episodes;
+  j["repeats"] = row.repeats;
+  j["status"] = {{"survived", row.status.survived},
+                 {"fell", row.status.fell},
+                 {"diverged", row.status.diverged},
+                 {"error", row.status.error},
+                 {"other", row.status.other}};
+  j["survival_pct"] = {{"mean", Number(row.survival_mean_pct)},
+                       {"std", Number(row.survival_std_pct)},
+                       {"ci_low", Number(row.survival_ci_pct.low)},
+                       {"ci_high", Number(row.survival_ci_pct.high)}};
+  j["metrics"] = ordered_json::object();
+  for (const auto& m : row.metrics) {
+    j["metrics"][m.info.name] = {{"unit", m.info.unit},
+                                 {"direction", DirectionName(m.info.direction)},
+                                 {"count", m.count},
+                                 {"nan_count", m.nan_count},
+                                 {"mean", Number(m.mean)},
+                                 {"std", Number(m.std)},
+                                 {"median", Number(m.median)},
+                                 {"ci_low", Number(m.mean_ci.low)},
+                                 {"ci_high", Number(m.mean_ci.high)}};
+  }
+  return j;
+}
+
+ordered_json ToJson(const metrics::EpisodeRecord& r) {
+  ordered_json j;
+  j["job_hash"] = r.job_hash;
+  j["scenario"] = r.scenario;
+  j["robot"] = r.robot;
+  j["variant"] = r.variant;
+  j["gait"] = r.gait;
+  j["policy"] = r.policy;
+  j["condition"] = r.condition;
+  j["condition_label"] = r.condition_label;
+  j["repeat"] = r.repeat;
+  j["episode"] = r.episode;
+  j["seed"] = r.seed;
+  j["status"] = r.status;
+  j["reason"] = r.reason;
+  j["end_time_s"] = Number(r.end_time_s);
+  j["wall_s"] = Number(r.wall_s);
+  j["metrics"] = ordered_json::object();
+  for (const auto& [name, value] : r.metrics) j["metrics"][name] = Number(value);
+  return j;
+}
+
+void JsonReporter::OnBegin(const RunContext& context) {
+  document_ = ordered_json::object();
+  document_["schema_version"] = context.schema_version;
+  document_["provenance"] = ToJson(context);
+  document_["tables"] = ordered_json::array();
+  document_["episodes"] = ordered_json::array();
+}
+
+void JsonReporter::OnAdd(const std::vector<AggregateRow>& rows, const std::string& title) {
+  ordered_json table;
+  table["title"] = title;
+  table["group_by"] = GroupColumns(rows);
+  table["bootstrap"] = rows.empty() ? ordered_json(nullptr) : Bootstrap(rows.front().bootstrap);
+  table["groups"] = ordered_json::array();
+  for (const auto& row : rows) table["groups"].push_back(ToJson(row));
+  document_["tables"].push_back(std::move(table));
+}
+
+void JsonReporter::OnRecords(const std::vector<metrics::EpisodeRecord>& records) {
+  for (const auto& r : records) document_["episodes"].push_back(ToJson(r));
+}
+
+void JsonReporter::OnEnd() {
+  // invalid UTF-8 in a reason string must not lose the whole report
+  out_ << document_.dump(indent_, ' ', false, nlohmann::ordered_json::error_handler_t::replace)
+       << "\n";
+}
+
+}  // namespace solobench::reports

@@ -1,0 +1,80 @@
+#include "harness/run/result_store.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+namespace solobench::run {
+namespace {
+
+std::filesystem::path TempDb(const std::string& name) {
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("solobench_store_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const auto p = dir / name;
+  std::filesystem::remove(p);
+  return p;
+}
+
+metrics::EpisodeRecord Record(const std::string& hash, double value) {
+  metrics::EpisodeRecord r;
+  r.job_hash = hash;
+  r.scenario = "s, with \"quotes\"";
+  r.robot = "solo9";
+  r.variant = "free";
+  r.condition = "{\"/x\":0.5}";
+  r.seed = (uint64_t{1} << 62) + 12345;
+  r.status = "fell";
+  r.reason = "base_front ground contact 3.2 N";
+  r.end_time_s = 7.26;
+  r.metrics["survival"] = 0;
+  r.metrics["yaw_rate_mae_rad_s"] = value;
+  return r;
+}
+
+TEST(ResultStore, RowsRoundTripBitForBit) {
+  const auto path = TempDb("roundtrip.sqlite");
+  const double awkward = 0.1 + 0.2;  // not exactly representable in decimal
+  {
+    ResultStore store(path);
+    const int64_t run = store.BeginRun("solobench run x.json", "{\"commit\":\"abc\"}", 2);
+    store.Insert(run, {Record("a", awkward), Record("b", std::nan(""))}, {1, 0});
+    store.EndRun(run, "done");
+  }
+  ResultStore again(path);  // reopened: everything came from the file
+  const auto rows = again.Records();
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[0].job_hash, "b");  // ordered by job index
+  const double got = rows[1].metrics.at("yaw_rate_mae_rad_s");
+  EXPECT_EQ(std::memcmp(&got, &awkward, sizeof got), 0);
+  EXPECT_TRUE(std::isnan(rows[0].metrics.at("yaw_rate_mae_rad_s")));
+  EXPECT_EQ(rows[1].scenario, "s, with \"quotes\"");
+  EXPECT_EQ(rows[1].seed, (uint64_t{1} << 62) + 12345);
+  EXPECT_EQ(rows[1].reason, "base_front ground contact 3.2 N");
+  EXPECT_EQ(again.FinishedHashes(), (std::set<std::string>{"a", "b"}));
+  EXPECT_EQ(again.RunProvenance(), std::vector<std::string>{"{\"commit\":\"abc\"}"});
+}
+
+TEST(ResultStore, ASecondRowForAHashIsRefusedAndNothingOfItsBatchLands) {
+  const auto path = TempDb("doubles.sqlite");
+  ResultStore store(path);
+  const int64_t run = store.BeginRun("", "{}", 2);
+  store.Insert(run, {Record("a", 1)}, {0});
+  EXPECT_THROW(store.Insert(run, {Record("c", 1), Record("a", 2)}, {1, 0}), std::runtime_error);
+  EXPECT_EQ(store.FinishedHashes(), std::set<std::string>{"a"});  // "c" rolled back
+}
+
+TEST(ResultStore, UnopenableFileNamesThePath) {
+  try {
+    ResultStore store("/nonexistent/dir/results.sqlite");
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/dir/results.sqlite"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace solobench::run

@@ -1,0 +1,125 @@
+#include "metrics/turning.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include "tests/metrics/synthetic.h"
+
+namespace solobench::metrics {
+namespace {
+
+using synthetic::MakeTrajectory;
+
+std::vector<Eigen::Vector2d> Arc(const Eigen::Vector2d& center, double radius, double from_rad,
+                                 double to_rad, int n) {
+  std::vector<Eigen::Vector2d> points;
+  for (int i = 0; i < n; ++i) {
+    const double a = from_rad + (to_rad - from_rad) * i / (n - 1);
+    points.push_back(center + radius * Eigen::Vector2d(std::cos(a), std::sin(a)));
+  }
+  return points;
+}
+
+std::vector<Eigen::Vector2d> AddNoise(std::vector<Eigen::Vector2d> points, double sigma_m,
+                                      unsigned seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> noise(0.0, sigma_m);
+  for (auto& p : points) p += Eigen::Vector2d(noise(rng), noise(rng));
+  return points;
+}
+
+TEST(FitCircle, ExactCircle) {
+  const CircleFit fit = FitCircle(Arc({2.0, -1.0}, 1.5, 0.3, 4.0, 200));
+  EXPECT_FALSE(fit.straight);
+  EXPECT_NEAR(fit.radius_m, 1.5, 1e-9);
+  EXPECT_NEAR(fit.center_W.x(), 2.0, 1e-9);
+  EXPECT_NEAR(fit.center_W.y(), -1.0, 1e-9);
+  EXPECT_NEAR(fit.rms_residual_m, 0.0, 1e-9);
+}
+
+TEST(FitCircle, NoisyCircleWithinOneCentimetre) {
+  const auto points = AddNoise(Arc({0.5, 0.5}, 1.5, 0.0, 4.0, 500), 0.01, 7);
+  const CircleFit fit = FitCircle(points);
+  EXPECT_NEAR(fit.radius_m, 1.5, 0.01);
+  EXPECT_NEAR((fit.center_W - Eigen::Vector2d(0.5, 0.5)).norm(), 0.0, 0.01);
+  EXPECT_NEAR(fit.rms_residual_m, 0.01, 0.003);  // residuals are the noise
+}
+
+TEST(FitCircle, GeometricRefinementImprovesOnKasaForAShortNoisyArc) {
+  // a quarter circle with 2 cm noise: Kåsa's fit is biased, Gauss–Newton must not do worse
+  const auto points = AddNoise(Arc({0, 0}, 1.5, 0.0, std::numbers::pi / 2, 100), 0.02, 3);
+  const CircleFit algebraic = FitCircleAlgebraic(points);
+  const CircleFit geometric = FitCircle(points);
+  EXPECT_EQ(algebraic.iterations, 0);
+  EXPECT_GT(geometric.iterations, 0);
+  EXPECT_NE(geometric.radius_m, algebraic.radius_m);
+  EXPECT_LT(geometric.rms_residual_m, algebraic.rms_residual_m);
+  EXPECT_NEAR(geometric.radius_m, 1.5, 0.05);
+}
+
+TEST(FitCircle, StraightPathIsFlaggedWithInfiniteRadius) {
+  std::vector<Eigen::Vector2d> line;
+  for (int i = 0; i < 100; ++i)
+    line.push_back(Eigen::Vector2d(3.0, -2.0) + 0.05 * i * Eigen::Vector2d(0.6, 0.8));
+  for (const CircleFit& fit : {FitCircle(line), FitCircleAlgebraic(line)}) {
+    EXPECT_TRUE(fit.straight);
+    EXPECT_TRUE(std::isinf(fit.radius_m));
+    EXPECT_GT(fit.radius_m, 0);
+    EXPECT_TRUE(std::isnan(fit.center_W.x()));
+    EXPECT_NEAR(fit.rms_residual_m, 0.0, 1e-9);
+  }
+}
+
+TEST(FitCircle, NaNWithoutEnoughDistinctPoints) {
+  const std::vector<std::vector<Eigen::Vector2d>> degenerate = {
+      {}, {{0, 0}, {1, 1}}, std::vector<Eigen::Vector2d>(10, Eigen::Vector2d(1, 2))};
+  for (const auto& points : degenerate) {
+    const CircleFit fit = FitCircle(points);
+    EXPECT_FALSE(fit.straight) << points.size();
+    EXPECT_TRUE(std::isnan(fit.radius_m)) << points.size();
+    EXPECT_TRUE(std::isnan(fit.rms_residual_m)) << points.size();
+  }
+}
+
+TEST(Turning, PaperTurnGivesRadiusOnePointFive) {
+  // Fig. 5: 0.6 m/s forward at −0.4 rad/s, so a clockwise circle of 1.5 m
+  const Trajectory traj = MakeTrajectory(15.0, [](TrajectorySample& s) {
+    synthetic::OnCircle(s, 0.6, -0.4, {1.0, 2.0});
+  });
+  const TurningMetrics m = ComputeTurning(traj, 5.0);
+  EXPECT_NEAR(m.radius_m, 1.5, 1e-6);
+  EXPECT_NEAR(m.curvature_1_m, -1 / 1.5, 1e-6);
+  EXPECT_NEAR(m.fit.center_W.x(), 1.0, 1e-6);
+  EXPECT_NEAR(m.fit.center_W.y(), 2.0, 1e-6);
+  EXPECT_NEAR(m.fit_rms_m, 0.0, 1e-6);
+}
+
+TEST(Turning, LeftTurnHasPositiveCurvature) {
+  const Trajectory traj =
+      MakeTrajectory(15.0, [](TrajectorySample& s) { synthetic::OnCircle(s, 0.5, 0.25); });
+  EXPECT_NEAR(ComputeTurning(traj, 5.0).curvature_1_m, 0.5, 1e-6);
+}
+
+TEST(Turning, StraightWalkHasZeroCurvature) {
+  const Trajectory traj =
+      MakeTrajectory(15.0, [](TrajectorySample& s) { s.p_WR.x() = 0.5 * s.t_s; });
+  const TurningMetrics m = ComputeTurning(traj, 5.0);
+  EXPECT_TRUE(m.fit.straight);
+  EXPECT_TRUE(std::isinf(m.radius_m));
+  EXPECT_EQ(m.curvature_1_m, 0.0);
+}
+
+TEST(Turning, NaNWhenStandingOrEndedEarly) {
+  for (const Trajectory& traj : {MakeTrajectory(15.0), MakeTrajectory(4.0)}) {
+    const TurningMetrics m = ComputeTurning(traj, 5.0);
+    EXPECT_TRUE(std::isnan(m.radius_m));
+    EXPECT_TRUE(std::isnan(m.curvature_1_m));
+    EXPECT_TRUE(std::isnan(m.fit_rms_m));
+  }
+}
+
+}  // namespace
+}  // namespace solobench::metrics
