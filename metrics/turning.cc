@@ -166,6 +166,10 @@ std::vector<Eigen::Vector2d> BasePathXY(std::span<const TrajectorySample> sample
 TurningMetrics ComputeTurning(const Trajectory& trajectory, double steady_start_s) {
   const std::vector<Eigen::Vector2d> path = BasePathXY(SteadyWindow(trajectory, steady_start_s));
   TurningMetrics m;
+  // a robot that stands or sways traces millimetres of noise: a circle through it says nothing
+  double length = 0;
+  for (size_t i = 0; i + 1 < path.size(); ++i) length += (path[i + 1] - path[i]).norm();
+  if (length < kMinTurningPathLength_m) return m;
   m.fit = FitCircle(path);
   m.radius_m = m.fit.radius_m;
   m.fit_rms_m = m.fit.rms_residual_m;

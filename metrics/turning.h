@@ -48,6 +48,10 @@ struct TurningMetrics {
 
 // The fit of the base path over the steady window [steady_start_s, end]; NaN when the window
 // holds fewer than 3 samples.
+// Below this base path length in the window (m) the turning metrics are NaN: standing and
+// swaying paths are noise, not turns.
+inline constexpr double kMinTurningPathLength_m = 0.1;
+
 TurningMetrics ComputeTurning(const Trajectory& trajectory, double steady_start_s);
 
 }  // namespace solobench::metrics

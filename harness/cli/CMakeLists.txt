@@ -9,3 +9,5 @@ foreach(lib solobench_scenario solobench_run)
     target_link_libraries(solobench_cli PUBLIC ${lib})
   endif()
 endforeach()
+target_compile_definitions(solobench_cli PRIVATE SOLOBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                 SOLOBENCH_VERSION="${PROJECT_VERSION}")

@@ -10,7 +10,7 @@ int Main(int argc, char** argv) {
   CLI::App app{
       "solobench: headless evaluation harness for solo8 / solo9 / solo12 locomotion in Bullet"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "solobench 0.1.0");
+  app.set_version_flag("--version", "solobench " SOLOBENCH_VERSION);
   GlobalOptions global;
   global.robots_dir = robots::DefaultRobotsDir();
   app.add_option("--robots-dir", global.robots_dir,
@@ -18,6 +18,9 @@ int Main(int argc, char** argv) {
                  "source tree's robots/)")
       ->check(CLI::ExistingDirectory);
   int exit_code = 0;
+  AddRunCommand(app, global, exit_code);
+  AddValidateCommand(app, global, exit_code);
+  AddReportCommand(app, global, exit_code);
   AddRobotsCommand(app, global, exit_code);
   AddStandCommand(app, global, exit_code);
   AddBenchCommand(app, global, exit_code);

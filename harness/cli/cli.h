@@ -16,6 +16,9 @@ struct GlobalOptions {
 void AddRobotsCommand(CLI::App& app, const GlobalOptions& global, int& exit_code);
 void AddStandCommand(CLI::App& app, const GlobalOptions& global, int& exit_code);
 void AddBenchCommand(CLI::App& app, const GlobalOptions& global, int& exit_code);
+void AddRunCommand(CLI::App& app, const GlobalOptions& global, int& exit_code);
+void AddReportCommand(CLI::App& app, const GlobalOptions& global, int& exit_code);
+void AddValidateCommand(CLI::App& app, const GlobalOptions& global, int& exit_code);
 
 // Entry point: parses, runs, and turns exceptions into a message and exit code 2.
 int Main(int argc, char** argv);

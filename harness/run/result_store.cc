@@ -37,35 +37,55 @@ std::string Text(sqlite3_stmt* s, int col) {
 
 }  // namespace
 
-ResultStore::ResultStore(const std::filesystem::path& path) : path_(path) {
-  if (sqlite3_open(path.c_str(), &db_) != SQLITE_OK) {
+ResultStore::ResultStore(const std::filesystem::path& path, Mode mode) : path_(path) {
+  const int flags =
+      mode == Mode::kReadOnly ? SQLITE_OPEN_READONLY : SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE;
+  if (sqlite3_open_v2(path.c_str(), &db_, flags, nullptr) != SQLITE_OK) {
     const std::string msg = db_ ? sqlite3_errmsg(db_) : "out of memory";
     sqlite3_close(db_);
+    db_ = nullptr;
     throw std::runtime_error(path.string() + ": cannot open result store: " + msg);
   }
-  sqlite3_busy_timeout(db_, 5000);
-  Exec("PRAGMA journal_mode=WAL");
-  Exec("PRAGMA synchronous=NORMAL");
-  Exec("CREATE TABLE IF NOT EXISTS meta (key TEXT PRIMARY KEY, value TEXT)");
-  Exec("INSERT OR IGNORE INTO meta VALUES ('schema_version', '1')");
-  Exec(
-      "CREATE TABLE IF NOT EXISTS runs (run_id INTEGER PRIMARY KEY, started_utc TEXT, "
-      "finished_utc TEXT, command TEXT, provenance TEXT, jobs INTEGER, status TEXT)");
-  Exec(
-      "CREATE TABLE IF NOT EXISTS episodes (job_hash TEXT PRIMARY KEY, run_id INTEGER, "
-      "job_index INTEGER, scenario TEXT, robot TEXT, variant TEXT, gait TEXT, policy TEXT, "
-      "condition TEXT, condition_label TEXT, repeat INTEGER, episode INTEGER, seed INTEGER, "
-      "status TEXT, reason TEXT, end_time_s REAL, wall_s REAL)");
-  // one column per metric; a newer catalogue adds its columns to an older file
+  sqlite3_busy_timeout(db_, 10000);
+  if (mode == Mode::kReadWrite) {
+    Exec("PRAGMA journal_mode=WAL");
+    Exec("PRAGMA synchronous=NORMAL");
+    // one writer at a time sets the schema up, so two processes opening one file agree
+    Exec("BEGIN IMMEDIATE");
+    try {
+      Exec("CREATE TABLE IF NOT EXISTS meta (key TEXT PRIMARY KEY, value TEXT)");
+      Exec("INSERT OR IGNORE INTO meta VALUES ('schema_version', '1')");
+      Exec(
+          "CREATE TABLE IF NOT EXISTS runs (run_id INTEGER PRIMARY KEY, started_utc TEXT, "
+          "finished_utc TEXT, command TEXT, provenance TEXT, jobs INTEGER, status TEXT)");
+      Exec(
+          "CREATE TABLE IF NOT EXISTS episodes (job_hash TEXT PRIMARY KEY, run_id INTEGER, "
+          "job_index INTEGER, scenario TEXT, robot TEXT, variant TEXT, gait TEXT, policy TEXT, "
+          "condition TEXT, condition_label TEXT, repeat INTEGER, episode INTEGER, "
+          "seed INTEGER, status TEXT, reason TEXT, end_time_s REAL, wall_s REAL)");
+      // one column per metric; a newer catalogue adds its columns to an older file
+      const std::set<std::string> have = Columns();
+      for (const auto& m : metrics::MetricCatalog())
+        if (!have.count(m.name)) Exec("ALTER TABLE episodes ADD COLUMN \"" + m.name + "\" REAL");
+      Exec("COMMIT");
+    } catch (...) {
+      sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
+      sqlite3_close(db_);
+      throw;
+    }
+  }
+  // the metrics this file holds, in catalogue order (a read-only older file may lack some)
+  const std::set<std::string> have = Columns();
+  for (const auto& m : metrics::MetricCatalog())
+    if (have.count(m.name)) metric_columns_.push_back(m.name);
+}
+
+std::set<std::string> ResultStore::Columns() const {
   std::set<std::string> have;
-  {
-    Statement s(db_, "PRAGMA table_info(episodes)", path_);
-    while (sqlite3_step(s.get()) == SQLITE_ROW) have.insert(Text(s.get(), 1));
-  }
-  for (const auto& m : metrics::MetricCatalog()) {
-    if (!have.count(m.name)) Exec("ALTER TABLE episodes ADD COLUMN \"" + m.name + "\" REAL");
-    metric_columns_.push_back(m.name);
-  }
+  Statement s(db_, "PRAGMA table_info(episodes)", path_);
+  while (sqlite3_step(s.get()) == SQLITE_ROW) have.insert(Text(s.get(), 1));
+  if (have.empty()) throw std::runtime_error(path_.string() + ": not a solobench result store");
+  return have;
 }
 
 ResultStore::~ResultStore() { sqlite3_close(db_); }

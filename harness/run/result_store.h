@@ -19,8 +19,10 @@ namespace solobench::run {
 
 class ResultStore {
  public:
-  // Opens or creates the file and its tables; throws naming the file on failure.
-  explicit ResultStore(const std::filesystem::path& path);
+  enum class Mode { kReadWrite, kReadOnly };
+  // Opens or creates the file and its tables (read-only: opens an existing file and changes
+  // nothing, for reports and for watching a run in progress); throws naming the file.
+  explicit ResultStore(const std::filesystem::path& path, Mode mode = Mode::kReadWrite);
   ~ResultStore();
   ResultStore(const ResultStore&) = delete;
   ResultStore& operator=(const ResultStore&) = delete;
@@ -43,6 +45,7 @@ class ResultStore {
 
  private:
   void Exec(const std::string& sql) const;
+  std::set<std::string> Columns() const;  // of the episodes table
   std::filesystem::path path_;
   sqlite3* db_ = nullptr;
   std::vector<std::string> metric_columns_;

@@ -123,3 +123,25 @@ TEST(Turning, NaNWhenStandingOrEndedEarly) {
 
 }  // namespace
 }  // namespace solobench::metrics
+
+namespace solobench::metrics {
+namespace {
+
+// A standing robot sways by millimetres: a circle through that noise would claim a radius.
+TEST(Turning, NaNForASwayingRobotButNotForAShortRealArc) {
+  const Trajectory sway = synthetic::MakeTrajectory(15.0, [](TrajectorySample& s) {
+    s.p_WR.x() = 0.002 * std::sin(3.0 * s.t_s);
+    s.p_WR.y() = 0.002 * std::cos(2.0 * s.t_s);
+  });
+  EXPECT_TRUE(std::isnan(ComputeTurning(sway, 5.0).radius_m));
+  // 0.2 m of a 1 m circle in the window is a turn
+  const Trajectory arc = synthetic::MakeTrajectory(15.0, [](TrajectorySample& s) {
+    const double a = 0.02 * std::max(0.0, s.t_s - 5.0);
+    s.p_WR.x() = std::sin(a);
+    s.p_WR.y() = 1.0 - std::cos(a);
+  });
+  EXPECT_NEAR(ComputeTurning(arc, 5.0).radius_m, 1.0, 1e-6);
+}
+
+}  // namespace
+}  // namespace solobench::metrics

@@ -1,0 +1,142 @@
+// `solobench run FILE…`: scenarios in, a results folder out (results.sqlite, reports, episode
+// exports). Ctrl-C stops cleanly: finished episodes are kept and --resume continues.
+#include <csignal>
+#include <iostream>
+#include <thread>
+
+#include "harness/cli/cli.h"
+#include "harness/run/executor.h"
+#include "harness/run/expand.h"
+#include "harness/run/outputs.h"
+#include "reports/json_reporter.h"
+#include "reports/provenance.h"
+
+namespace solobench::cli {
+
+namespace {
+
+std::atomic<bool> g_interrupted{false};
+
+// First Ctrl-C: finish cleanly. Second: the default action (the user means it).
+void OnSigint(int) {
+  if (g_interrupted.exchange(true)) {
+    std::signal(SIGINT, SIG_DFL);
+    std::raise(SIGINT);
+  }
+}
+
+struct RunCliOptions {
+  std::vector<std::string> files;
+  std::string out;
+  int threads = 0;
+  std::vector<std::string> sets;
+  int episodes = 0;
+  bool resume = false;
+  std::string shard;
+  std::string formats;
+};
+
+int Run(const RunCliOptions& o, const GlobalOptions& global, const std::vector<std::string>& argv) {
+  scenario::LoadOptions load;
+  load.sets = o.sets;
+  load.robots_dir = global.robots_dir;
+  run::ExpandOptions expand;
+  expand.episodes_override = o.episodes;
+  if (!o.shard.empty()) run::ParseShard(o.shard, &expand);
+
+  // load everything first: a bad file fails now, with every problem listed
+  std::vector<run::EpisodeJob> jobs;
+  reports::RunContext context = reports::CollectProvenance(SOLOBENCH_SOURCE_DIR, argv);
+  std::vector<std::string> formats;
+  std::vector<std::string> group_by;
+  for (const auto& file : o.files) {
+    const scenario::LoadedScenario loaded = scenario::LoadScenario(file, load);
+    const auto conditions = scenario::ExpandSweep(loaded);
+    auto more = run::ExpandJobs(loaded, conditions, jobs.size(), expand);
+    context.scenarios.push_back({loaded.spec.name, run::ScenarioHash(loaded.spec)});
+    context.seeds.push_back(loaded.spec.seed);
+    for (const auto f : loaded.spec.outputs.formats)
+      formats.push_back(scenario::OutputFormatNames()[static_cast<size_t>(f)]);
+    if (group_by.empty()) {
+      if (o.files.size() > 1) group_by.push_back("scenario");
+      for (const auto k : loaded.spec.outputs.group_by) {
+        const std::string key = scenario::GroupKeyNames()[static_cast<size_t>(k)];
+        group_by.push_back(key == "condition" ? "condition_label" : key);
+      }
+    }
+    for (auto& j : more) jobs.push_back(std::move(j));
+  }
+  if (!o.formats.empty()) formats = run::ParseFormats(o.formats);
+  const std::filesystem::path dir =
+      o.out.empty() ? std::filesystem::path("results") / context.scenarios.front().name
+                    : std::filesystem::path(o.out);
+  const auto db = dir / "results.sqlite";
+  if (std::filesystem::exists(db) && !o.resume)
+    throw std::runtime_error(db.string() +
+                             " exists: add --resume to continue that run, or choose another --out");
+  std::filesystem::create_directories(dir);
+  const run::RunResources resources = run::LoadResources(jobs, global.robots_dir);
+
+  run::ResultStore store(db);
+  const int64_t run_id =
+      store.BeginRun(context.command_line, reports::ToJson(context).dump(), jobs.size());
+  run::RunOptions ro;
+  ro.threads = o.threads > 0 ? o.threads : static_cast<int>(std::thread::hardware_concurrency());
+  ro.cancel = &g_interrupted;
+  ro.progress = &std::cerr;
+  ro.interactive = run::Progress::InteractiveStderr();
+  std::cerr << "solobench run: " << jobs.size() << " episodes on " << ro.threads << " threads -> "
+            << db.string() << "\n";
+  std::signal(SIGINT, OnSigint);
+  const run::RunSummary summary = run::RunJobs(jobs, resources, store, run_id, ro);
+  std::signal(SIGINT, SIG_DFL);
+  store.EndRun(run_id, summary.interrupted ? "interrupted" : "complete");
+  if (summary.skipped) std::cerr << summary.skipped << " episodes were already stored\n";
+
+  // reports cover this run's jobs: everything stored for them, resumed ones included
+  std::set<std::string> mine;
+  for (const auto& j : jobs) mine.insert(j.hash);
+  std::vector<metrics::EpisodeRecord> records;
+  for (auto& r : store.Records())
+    if (mine.count(r.job_hash)) records.push_back(std::move(r));
+  run::OutputRequest req;
+  req.dir = dir;
+  req.formats = formats;
+  req.group_by = group_by;
+  const auto written = run::WriteOutputs(records, context, req, std::cout);
+  std::cerr << "wrote";
+  for (const auto& p : written) std::cerr << " " << p.filename().string();
+  std::cerr << " in " << dir.string() << "\n";
+  return summary.interrupted ? 130 : 0;
+}
+
+}  // namespace
+
+void AddRunCommand(CLI::App& app, const GlobalOptions& global, int& exit_code) {
+  auto o = std::make_shared<RunCliOptions>();
+  auto* cmd =
+      app.add_subcommand("run", "Run scenarios: episodes on all cores into a results folder");
+  cmd->add_option("files", o->files, "scenario files")->required()->check(CLI::ExistingFile);
+  cmd->add_option("-o,--out", o->out, "results folder (default: results/<scenario name>)");
+  cmd->add_option("-j,--jobs", o->threads, "worker threads (default: all cores)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--set", o->sets, "override a field: PATH=VALUE (JSON pointer or dotted path)");
+  cmd->add_option("--episodes", o->episodes, "episodes per repeat instead of the scenario's")
+      ->check(CLI::PositiveNumber);
+  cmd->add_flag("--resume", o->resume, "continue the run in --out, skipping stored episodes");
+  cmd->add_option("--shard", o->shard, "run only shard i of N (i/N), for job arrays");
+  cmd->add_option("--format", o->formats, "report formats, comma-separated: md,csv,json,tex");
+  cmd->callback([o, &global, &exit_code, cmd] {
+    std::vector<std::string> argv = {"solobench", "run"};
+    for (const auto& a : cmd->remaining()) argv.push_back(a);
+    for (const auto& f : o->files) argv.push_back(f);
+    for (const auto& s : o->sets) argv.push_back("--set=" + s);
+    if (o->resume) argv.push_back("--resume");
+    if (!o->out.empty()) argv.push_back("--out=" + o->out);
+    if (!o->shard.empty()) argv.push_back("--shard=" + o->shard);
+    if (o->episodes) argv.push_back("--episodes=" + std::to_string(o->episodes));
+    exit_code = Run(*o, global, argv);
+  });
+}
+
+}  // namespace solobench::cli

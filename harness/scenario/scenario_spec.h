@@ -1,0 +1,120 @@
+// ScenarioSpec: what a scenario file declares, as plain structs with in-class defaults.
+//
+// Sections reuse the specs of the layers they configure (sim::TerrainSpec, sim::PushSpec,
+// episode::CommandSpec, ...) instead of mirroring them, so a field added there is one visitor
+// line away from the file format (scenario_json.cc) and cannot be mapped wrongly in between.
+// The file format, key by key, is scenarios/schema/scenario.schema.json; loading, `extends`,
+// `--set` and validation are scenario_load.h; sweeps are sweep.h.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "harness/episode/commands.h"
+#include "harness/episode/policy.h"
+#include "harness/sim/disturbance.h"
+#include "harness/sim/randomization.h"
+#include "harness/sim/termination.h"
+#include "harness/sim/terrain.h"
+#include "metrics/metric.h"
+
+namespace solobench::scenario {
+
+// One robot and the variants of it to run (robots/<robot>/robot.json names them).
+struct RobotEntry {
+  std::string robot;                                // folder under robots/ ("solo9")
+  std::vector<std::string> variants = {"default"};  // run each of them
+};
+
+// A policy for some robots and gaits. Keys an entry leaves out come from the scenario's
+// `policy` (the file format merges them before mapping), so `policy` holds what they share.
+struct PolicyOverride {
+  std::string robot;  // "" matches every robot
+  std::string gait;   // "" matches every gait
+  episode::PolicySpec policy;
+};
+
+// Named starting points for the randomization fields; fields given in the file override them.
+enum class RandomizationPreset { kNone, kPaperTableI };
+const std::vector<std::string>& RandomizationPresetNames();  // "none", "paper_table_i"
+
+struct RandomizationSection {
+  RandomizationPreset preset = RandomizationPreset::kNone;
+  sim::RandomizationSpec values;  // the preset's values with the file's fields applied
+};
+// The values a preset stands for (kNone: sim::RandomizationSpec{}).
+sim::RandomizationSpec PresetValues(RandomizationPreset preset);
+
+enum class OutputFormat { kMarkdown, kCsv, kJson, kLatex, kHtml, kJunit };
+const std::vector<std::string>& OutputFormatNames();  // "md", "csv", "json", "latex", ...
+
+// What a results table groups episodes by (the rest is averaged over).
+enum class GroupKey { kRobot, kVariant, kGait, kCondition };
+const std::vector<std::string>& GroupKeyNames();  // "robot", "variant", "gait", "condition"
+
+struct OutputSpec {
+  std::vector<OutputFormat> formats = {OutputFormat::kMarkdown, OutputFormat::kCsv,
+                                       OutputFormat::kJson};
+  std::vector<GroupKey> group_by = {GroupKey::kRobot, GroupKey::kVariant, GroupKey::kGait,
+                                    GroupKey::kCondition};
+};
+
+// One axis of a grid sweep: each value is written at every path (paths move together, so
+// "push x and y at 0.5" is one axis, not a product of two).
+struct GridAxis {
+  std::vector<std::string> paths;              // JSON pointers into the scenario document
+  std::vector<nlohmann::ordered_json> values;  // at least one
+  std::string label;                           // label name; "" means the last path token
+};
+
+// One randomly drawn parameter: exactly one of uniform and choice is set.
+struct RandomParam {
+  std::vector<std::string> paths;                             // JSON pointers, set together
+  std::optional<std::array<double, 2>> uniform;               // [lo, hi)
+  std::optional<std::vector<nlohmann::ordered_json>> choice;  // one of these, equally likely
+  std::string label;                                          // "" means the last path token
+};
+
+struct RandomSweep {
+  int count = 1;      // samples
+  uint64_t seed = 0;  // sample i draws from Rng(DeriveSeed({seed, i}))
+  std::vector<RandomParam> params;
+};
+
+// Conditions to run: the grid's cartesian product, each point with every random sample.
+struct SweepSpec {
+  std::optional<std::vector<GridAxis>> grid;
+  std::optional<RandomSweep> random;
+};
+
+struct ScenarioSpec {
+  std::string name;                           // identifies results; [A-Za-z0-9_.-]
+  std::string description;                    // what it reproduces and which choices it makes
+  std::vector<RobotEntry> robots;             // at least one
+  std::vector<std::string> gaits = {"none"};  // labels; a policy is chosen per robot and gait
+  episode::PolicySpec policy;                 // for every robot and gait without an override
+  std::vector<PolicyOverride> policies;       // first match wins
+  sim::TerrainSpec terrain;
+  episode::CommandSpec commands;
+  std::vector<sim::PushSpec> disturbances;
+  RandomizationSection randomization;
+  sim::TerminationSpec termination;
+  double duration_s = 15.0;          // episode time limit (the paper's survival time)
+  int physics_hz = 1000;             // physics steps per second
+  int control_hz = 50;               // policy steps per second; divides physics_hz
+  double spawn_clearance_m = 0.005;  // feet start this far above the ground below them
+  int solver_iterations = 10;        // Bullet constraint solver iterations per step
+  int episodes = 1;                  // episodes per repeat, per robot variant, gait, condition
+  int repeats = 1;                   // repeats; reports give mean ± std over them
+  uint64_t seed = 0;                 // episode seeds derive from it and the job index
+  metrics::MetricOptions metrics;
+  OutputSpec outputs;
+  std::optional<SweepSpec> sweep;  // absent: a single condition
+};
+
+}  // namespace solobench::scenario

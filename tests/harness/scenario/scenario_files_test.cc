@@ -1,0 +1,165 @@
+// Every scenario shipped under scenarios/ loads, validates and expands; the paper's files say
+// what the paper's experiments need.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <set>
+
+#include "harness/scenario/scenario_load.h"
+#include "harness/scenario/sweep.h"
+
+namespace solobench::scenario {
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kScenarios = fs::path(SOLOBENCH_SOURCE_DIR) / "scenarios";
+
+LoadOptions Options() {
+  LoadOptions options;
+  options.robots_dir = fs::path(SOLOBENCH_SOURCE_DIR) / "robots";
+  return options;
+}
+
+LoadedScenario Load(const std::string& relative) {
+  return LoadScenario(kScenarios / relative, Options());
+}
+
+TEST(ScenarioFilesTest, EveryShippedScenarioLoadsAndExpands) {
+  int count = 0;
+  for (const auto& entry : fs::recursive_directory_iterator(kScenarios)) {
+    if (entry.path().extension() != ".json" || entry.path().parent_path().filename() == "schema")
+      continue;
+    SCOPED_TRACE(entry.path().string());
+    ++count;
+    try {
+      const LoadedScenario loaded = LoadScenario(entry.path(), Options());
+      EXPECT_FALSE(ExpandSweep(loaded).empty());
+    } catch (const std::exception& e) {
+      ADD_FAILURE() << e.what();
+    }
+  }
+  EXPECT_EQ(count, 14);  // paper 5, courses 6, ci 1, sweeps 2
+}
+
+TEST(ScenarioFilesTest, NamesAreUnique) {
+  std::set<std::string> names;
+  for (const auto& entry : fs::recursive_directory_iterator(kScenarios)) {
+    if (entry.path().extension() != ".json" || entry.path().parent_path().filename() == "schema")
+      continue;
+    const std::string name = LoadScenario(entry.path(), Options()).spec.name;
+    EXPECT_TRUE(names.insert(name).second) << name << " twice";
+  }
+}
+
+void ExpectSame(const sim::Distribution& d, sim::Distribution::Kind kind, double lo, double hi) {
+  EXPECT_EQ(d.kind, kind);
+  EXPECT_DOUBLE_EQ(d.lo, lo);
+  EXPECT_DOUBLE_EQ(d.hi, hi);
+}
+
+TEST(ScenarioFilesTest, PaperBaseHoldsTheSharedProtocol) {
+  const ScenarioSpec spec = Load("paper/base.json").spec;
+  EXPECT_EQ(spec.duration_s, 15.0);
+  EXPECT_EQ(spec.episodes, 100);
+  EXPECT_EQ(spec.repeats, 5);
+  EXPECT_EQ(spec.randomization.preset, RandomizationPreset::kPaperTableI);
+  ExpectSame(spec.randomization.values.friction, sim::Distribution::Kind::kUniform, 0.2, 2.5);
+  ExpectSame(spec.randomization.values.added_base_mass_kg, sim::Distribution::Kind::kUniform, -0.7,
+             1.5);
+  const sim::SimulationSpec sim = SimulationSpecFor(spec, "default");
+  EXPECT_DOUBLE_EQ(sim.physics_dt_s, 0.001);
+  EXPECT_EQ(sim.decimation, 20);
+  // the policy file is relative to base.json, wherever the extending file lives
+  const episode::PolicySpec policy = PolicyFor(spec, "solo9", "trot");
+  EXPECT_EQ(policy.file,
+            (fs::path(SOLOBENCH_SOURCE_DIR) / "robots/solo9/policies/trot/policy.onnx").string());
+}
+
+TEST(ScenarioFilesTest, TurningIsFigureFive) {
+  const ScenarioSpec spec = Load("paper/turning.json").spec;
+  ASSERT_EQ(spec.robots.size(), 3u);
+  EXPECT_EQ(spec.robots[2].robot, "solo12");
+  EXPECT_EQ(spec.gaits, std::vector<std::string>{"trot"});
+  EXPECT_EQ(spec.commands.kind, episode::CommandKind::kConstant);
+  EXPECT_DOUBLE_EQ(spec.commands.vx_m_s, 0.6);
+  EXPECT_DOUBLE_EQ(spec.commands.yaw_rate_rad_s, -0.4);
+  EXPECT_EQ(spec.terrain.kind, sim::TerrainKind::kFlat);
+  EXPECT_EQ(spec.episodes, 100);  // from base.json
+}
+
+TEST(ScenarioFilesTest, SurvivalIsTableTwo) {
+  const ScenarioSpec uneven = Load("paper/survival_uneven.json").spec;
+  EXPECT_EQ(uneven.gaits, (std::vector<std::string>{"leap", "crawl", "trot"}));
+  EXPECT_EQ(uneven.terrain.kind, sim::TerrainKind::kUneven);
+  EXPECT_DOUBLE_EQ(uneven.terrain.uneven.min_height_m, -0.035);
+  EXPECT_DOUBLE_EQ(uneven.terrain.uneven.max_height_m, 0.035);
+
+  const std::vector<Condition> steps = ExpandSweep(Load("paper/survival_steps.json"));
+  ASSERT_EQ(steps.size(), 3u);
+  const double heights[] = {0.025, 0.0275, 0.029};
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_EQ(steps[i].spec.terrain.kind, sim::TerrainKind::kSteps);
+    EXPECT_TRUE(steps[i].spec.terrain.steps.quantize);
+    EXPECT_DOUBLE_EQ(steps[i].spec.terrain.steps.max_height_m, heights[i]);
+  }
+  EXPECT_EQ(steps[1].label, "step_m=0.0275");
+}
+
+TEST(ScenarioFilesTest, PushesIsTableThree) {
+  const LoadedScenario loaded = Load("paper/pushes.json");
+  ASSERT_EQ(loaded.spec.robots.size(), 2u);
+  EXPECT_EQ(loaded.spec.robots[1].variants, (std::vector<std::string>{"default", "fixed", "free"}));
+  const std::vector<Condition> conditions = ExpandSweep(loaded);
+  ASSERT_EQ(conditions.size(), 3u);
+  const double maxima[] = {0.5, 0.7, 1.0};
+  for (int i = 0; i < 3; ++i) {
+    const sim::PushSpec& push = conditions[i].spec.disturbances.at(0);
+    EXPECT_EQ(push.kind, sim::PushKind::kSetVelocity);
+    ExpectSame(push.interval_s, sim::Distribution::Kind::kConstant, 0, 0);  // every step
+    ExpectSame(push.x, sim::Distribution::Kind::kUniform, -maxima[i], maxima[i]);
+    ExpectSame(push.y, sim::Distribution::Kind::kUniform, -maxima[i], maxima[i]);
+  }
+  EXPECT_EQ(conditions[2].label, "push=1");
+  EXPECT_EQ(conditions[0].overrides,
+            nlohmann::ordered_json::parse(
+                R"({"/disturbances/0/x/symmetric": 0.5, "/disturbances/0/y/symmetric": 0.5})"));
+}
+
+TEST(ScenarioFilesTest, CoursesUseWaypointsInTheStartFrame) {
+  const ScenarioSpec turn = Load("courses/turn_180.json").spec;
+  EXPECT_EQ(turn.commands.kind, episode::CommandKind::kWaypoints);
+  EXPECT_EQ(turn.commands.waypoints.points_m.front(), Eigen::Vector2d(2.0, 0.0));
+  EXPECT_EQ(turn.randomization.preset, RandomizationPreset::kNone);
+  const ScenarioSpec ramp = Load("courses/ramp_25.json").spec;
+  EXPECT_EQ(ramp.terrain.kind, sim::TerrainKind::kRamp);
+  EXPECT_DOUBLE_EQ(ramp.terrain.ramp.slope_deg, 25.0);
+  const ScenarioSpec spin = Load("courses/turn_in_place.json").spec;
+  EXPECT_EQ(spin.commands.vx_m_s, 0.0);
+  EXPECT_GT(spin.commands.yaw_rate_rad_s, 0.0);
+}
+
+TEST(ScenarioFilesTest, CiQuickRunsEveryRobotOnFlatAndUneven) {
+  const LoadedScenario quick = Load("ci/quick.json");
+  EXPECT_EQ(quick.spec.robots.size(), 3u);
+  EXPECT_LE(quick.spec.duration_s * quick.spec.episodes, 10.0);
+  const std::vector<Condition> conditions = ExpandSweep(quick);
+  ASSERT_EQ(conditions.size(), 2u);
+  EXPECT_EQ(conditions[0].spec.terrain.kind, sim::TerrainKind::kFlat);
+  EXPECT_EQ(conditions[1].spec.terrain.kind, sim::TerrainKind::kUneven);
+}
+
+TEST(ScenarioFilesTest, SweepExamplesExpand) {
+  EXPECT_EQ(ExpandSweep(Load("sweeps/friction_grid.json")).size(), 5u);
+  const std::vector<Condition> random = ExpandSweep(Load("sweeps/push_random.json"));
+  ASSERT_EQ(random.size(), 16u);
+  for (const Condition& c : random) {
+    const double m = c.spec.disturbances.at(0).x.hi;
+    EXPECT_GE(m, 0.2);
+    EXPECT_LT(m, 1.2);
+    EXPECT_EQ(c.spec.disturbances.at(0).y.hi, m);  // one draw for both paths
+  }
+}
+
+}  // namespace
+}  // namespace solobench::scenario
