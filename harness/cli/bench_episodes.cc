@@ -87,9 +87,15 @@ void RunEpisodeBench(const std::filesystem::path& robots_dir,
   std::cerr << "bench --episodes: " << robot << ", 15 s episodes, Table I randomization, "
             << episodes << " per worker count; bare loop on the same model, 15 s\n";
   for (const auto& terrain : terrains) {
+    // the bare loop meets the same worlds as the episodes: same randomization, same seeds
     sim::SimulationSpec spec;
     spec.terrain.kind = sim::ParseTerrainKind(terrain);
-    const double bare = BareStepsPerSecond(model, spec, 15.0) * spec.physics_dt_s;
+    spec.randomization = sim::RandomizationSpec::PaperTableI();
+    double wall = 0;
+    for (int e = 0; e < episodes; ++e)
+      wall += 15.0 / (BareStepsPerSecond(model, spec, 15.0, run::EpisodeSeed(1, 0, e)) *
+                      spec.physics_dt_s);
+    const double bare = episodes * 15.0 / wall;
     const Throughput j1 = RunBatch(robot, terrain, episodes, 1, robots_dir);
     const Throughput j2 = RunBatch(robot, terrain, 2 * episodes, 2, robots_dir);
     using reports::Fmt;

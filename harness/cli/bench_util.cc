@@ -10,8 +10,8 @@
 namespace solobench::cli {
 
 double BareStepsPerSecond(const sim::RobotModel& model, const sim::SimulationSpec& spec,
-                          double seconds) {
-  sim::Simulation s(model, spec, 7);
+                          double seconds, uint64_t seed) {
+  sim::Simulation s(model, spec, seed);
   btMultiBody& mb = s.world().bullet_multibody();
   btMultiBodyDynamicsWorld& world = s.world().bullet_world();
   struct Dof {

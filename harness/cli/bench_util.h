@@ -8,7 +8,7 @@ namespace solobench::cli {
 // Physics steps per second of the same Bullet objects as the harness builds, stepped with an
 // inline PD and nothing else: the ceiling the harness is measured against.
 double BareStepsPerSecond(const sim::RobotModel& model, const sim::SimulationSpec& spec,
-                          double seconds);
+                          double seconds, uint64_t seed = 7);
 
 // Heap bytes in use (glibc mallinfo2): unlike RSS it falls when memory is freed, so deltas
 // measure what a piece of work holds.

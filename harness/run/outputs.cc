@@ -1,12 +1,14 @@
 #include "harness/run/outputs.h"
 
 #include <fstream>
+#include <iostream>
 #include <sstream>
 #include <stdexcept>
 
 #include "metrics/metric.h"
 #include "reports/csv_reporter.h"
 #include "reports/json_reporter.h"
+#include "reports/junit_reporter.h"
 #include "reports/latex_reporter.h"
 #include "reports/markdown_reporter.h"
 
@@ -34,6 +36,41 @@ std::vector<metrics::MetricInfo> AllInfos() {
   return out;
 }
 
+// The paper's Tables II and III from the records of the paper's scenarios, with the published
+// numbers beside ours; false when the records hold none of them.
+bool WritePaperTables(const std::vector<metrics::EpisodeRecord>& records,
+                      const reports::RunContext& context, std::ostream& out) {
+  std::vector<metrics::EpisodeRecord> terrain, pushes;
+  for (const auto& r : records) {
+    if ((r.scenario == "paper_survival_uneven" || r.scenario == "paper_survival_steps") &&
+        r.variant == "default")
+      terrain.push_back(r);
+    if (r.scenario == "paper_pushes") pushes.push_back(r);
+  }
+  if (terrain.empty() && pushes.empty()) return false;
+  reports::LatexReporter tex(out, /*metrics=*/false);
+  tex.Begin(context);
+  if (!terrain.empty()) {
+    reports::AggregateOptions by;
+    by.group_by = {"scenario", "gait", "robot"};  // step heights pooled, as the paper's row
+    reports::TableIILayout layout;
+    layout.terrain_names = {{"paper_survival_uneven", "uneven ground"},
+                            {"paper_survival_steps", "irregular steps"}};
+    layout.terrain_order = {"uneven ground", "irregular steps"};
+    layout.with_published = true;
+    tex.AddTableII(reports::GroupBy(terrain, by), layout);
+  }
+  if (!pushes.empty()) {
+    reports::AggregateOptions by;
+    by.group_by = {"robot", "variant", "condition_label"};
+    reports::TableIIILayout layout;
+    layout.with_published = true;
+    tex.AddTableIII(reports::GroupBy(pushes, by), layout);
+  }
+  tex.End();
+  return true;
+}
+
 std::ofstream Open(const std::filesystem::path& p) {
   std::ofstream out(p, std::ios::binary);
   if (!out) throw std::runtime_error(p.string() + ": cannot write");
@@ -43,7 +80,7 @@ std::ofstream Open(const std::filesystem::path& p) {
 }  // namespace
 
 const std::vector<std::string>& OutputFormatNames() {
-  static const std::vector<std::string> names = {"md", "csv", "json", "tex", "latex"};
+  static const std::vector<std::string> names = {"md", "csv", "json", "tex", "latex", "junit"};
   return names;
 }
 
@@ -55,7 +92,8 @@ std::vector<std::string> ParseFormats(const std::string& comma_separated) {
     bool known = false;
     for (const auto& n : OutputFormatNames()) known |= n == f;
     if (!known)
-      throw std::invalid_argument("unknown format \"" + f + "\" (allowed: md, csv, json, tex)");
+      throw std::invalid_argument("unknown format \"" + f +
+                                  "\" (allowed: md, csv, json, tex, junit)");
     out.push_back(f == "latex" ? "tex" : f);
   }
   return out;
@@ -93,25 +131,44 @@ std::vector<std::filesystem::path> WriteOutputs(const std::vector<metrics::Episo
     written.push_back(p);
   };
   if (want("md"))
-    emit("report.md", [](std::ostream& o) { return reports::MarkdownReporter(o); },
-         [&](reports::Reporter& r) {
-           r.Add(table_rows);
-           r.AddRecords(records);
-         });
+    emit(
+        "report.md", [](std::ostream& o) { return reports::MarkdownReporter(o); },
+        [&](reports::Reporter& r) {
+          r.Add(table_rows);
+          r.AddRecords(records);
+        });
   if (want("csv"))
-    emit("report.csv", [](std::ostream& o) { return reports::CsvReporter(o); },
-         [&](reports::Reporter& r) { r.Add(full_rows); });
+    emit(
+        "report.csv", [](std::ostream& o) { return reports::CsvReporter(o); },
+        [&](reports::Reporter& r) { r.Add(full_rows); });
   if (want("json"))
-    emit("report.json", [](std::ostream& o) { return reports::JsonReporter(o); },
-         [&](reports::Reporter& r) {
-           r.Add(full_rows);
-           r.AddRecords(records);
-         });
+    emit(
+        "report.json", [](std::ostream& o) { return reports::JsonReporter(o); },
+        [&](reports::Reporter& r) {
+          r.Add(full_rows);
+          r.AddRecords(records);
+        });
   if (want("tex"))
-    emit("report.tex", [](std::ostream& o) { return reports::LatexReporter(o); },
-         [&](reports::Reporter& r) { r.Add(table_rows); });
-  emit("episodes.csv", [](std::ostream& o) { return reports::CsvReporter(o, {false}); },
-       [&](reports::Reporter& r) { r.AddRecords(records); });
+    emit(
+        "report.tex", [](std::ostream& o) { return reports::LatexReporter(o); },
+        [&](reports::Reporter& r) { r.Add(table_rows); });
+  if (want("html"))  // the scenario format already names it; the HTML report comes later
+    std::cerr << "solobench: the html report is not available in this version; skipped\n";
+  if (want("junit"))
+    emit(
+        "junit.xml", [](std::ostream& o) { return reports::JUnitReporter(o); },
+        [&](reports::Reporter& r) { r.AddRecords(records); });
+  if (want("tex")) {
+    std::ostringstream paper;
+    if (WritePaperTables(records, context, paper)) {
+      const auto p = request.dir / "paper_tables.tex";
+      Open(p) << paper.str();
+      written.push_back(p);
+    }
+  }
+  emit(
+      "episodes.csv", [](std::ostream& o) { return reports::CsvReporter(o, {false}); },
+      [&](reports::Reporter& r) { r.AddRecords(records); });
   {
     const auto p = request.dir / "episodes.jsonl";
     std::ofstream out = Open(p);

@@ -4,6 +4,9 @@
 //   report.csv    one line per group, every statistic at full precision
 //   report.json   provenance, groups with every statistic, every episode
 //   report.tex    booktabs tables (with "tex" / "latex" in formats)
+//   paper_tables.tex  the paper's Tables II and III beside the published numbers, when the
+//                 records come from scenarios/paper/ (with "tex")
+//   junit.xml     one test case per episode, failed when it did not survive (with "junit")
 //   episodes.csv, episodes.jsonl   every stored episode row, for pandas
 #pragma once
 
@@ -19,7 +22,7 @@ namespace solobench::run {
 
 struct OutputRequest {
   std::filesystem::path dir;
-  std::vector<std::string> formats = {"md", "csv", "json"};  // md, csv, json, tex/latex
+  std::vector<std::string> formats = {"md", "csv", "json"};  // md, csv, json, tex, junit
   std::vector<std::string> group_by;  // record columns; empty: scenario, robot, variant, gait,
                                       // condition_label
 };
