@@ -32,10 +32,11 @@ set(SOLOBENCH_ROBOTS_DIR "${CMAKE_CURRENT_SOURCE_DIR}/robots")
 add_subdirectory(metrics)
 add_subdirectory(reports)
 add_subdirectory(robots)
-add_subdirectory(harness)
+# render/ before harness/: the CLI links it when it is there
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/render/CMakeLists.txt)
   add_subdirectory(render)
 endif()
+add_subdirectory(harness)
 
 if(SOLOBENCH_BUILD_TESTS)
   enable_testing()

@@ -4,7 +4,7 @@ add_library(solobench_cli ${CLI_SOURCES})
 target_include_directories(solobench_cli PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(solobench_cli PUBLIC solobench_sim solobench_episode solobench_metrics
                                       solobench_reports CLI11::CLI11 Threads::Threads)
-foreach(lib solobench_scenario solobench_run)
+foreach(lib solobench_scenario solobench_run solobench_policy solobench_train solobench_render)
   if(TARGET ${lib})
     target_link_libraries(solobench_cli PUBLIC ${lib})
   endif()

@@ -44,7 +44,8 @@ bool FiniteActions(const std::vector<sim::JointCommand>& cmd, const sim::RobotMo
 }  // namespace
 
 EpisodeOutcome RunEpisode(const sim::RobotModel& model, const Policy& policy,
-                          const EpisodeSpec& spec, uint64_t seed, const std::atomic<bool>* cancel) {
+                          const EpisodeSpec& spec, uint64_t seed, const std::atomic<bool>* cancel,
+                          const StepObserver& observer) {
   if (!(spec.duration_s > 0))
     throw std::invalid_argument("duration_s must be > 0, got " + std::to_string(spec.duration_s));
   sim::Simulation sim(model, spec.sim, seed);
@@ -64,6 +65,7 @@ EpisodeOutcome RunEpisode(const sim::RobotModel& model, const Policy& policy,
 
   CommandSample command = commands.At(0.0, sim.state());
   traj.samples.push_back(Sample(sim.state(), command));
+  if (observer) observer(sim);
   std::vector<sim::JointCommand> action(model.num_dofs());
   for (long k = 0; k < steps; ++k) {
     if (cancel && cancel->load(std::memory_order_relaxed)) {
@@ -84,6 +86,7 @@ EpisodeOutcome RunEpisode(const sim::RobotModel& model, const Policy& policy,
     const sim::Termination t = sim.ControlStep(action);
     command = commands.At(sim.state().t_s, sim.state());
     traj.samples.push_back(Sample(sim.state(), command));
+    if (observer) observer(sim);
     if (t.done()) {
       out.status = t.status;
       out.reason = t.reason;

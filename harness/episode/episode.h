@@ -5,6 +5,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <string>
 
@@ -33,10 +34,15 @@ struct EpisodeOutcome {
   bool cancelled = false;  // stopped by `cancel`: the outcome is incomplete, do not store it
 };
 
+// Called after the reset and after every control step with the simulation as it stands
+// (rendering and training look at the world; they must not change it).
+using StepObserver = std::function<void(const sim::Simulation&)>;
+
 // Runs one episode to its time limit or termination. `cancel` (may be null) is polled once per
 // control step so that Ctrl-C stops promptly.
 EpisodeOutcome RunEpisode(const sim::RobotModel& model, const Policy& policy,
                           const EpisodeSpec& spec, uint64_t seed,
-                          const std::atomic<bool>* cancel = nullptr);
+                          const std::atomic<bool>* cancel = nullptr,
+                          const StepObserver& observer = {});
 
 }  // namespace solobench::episode
