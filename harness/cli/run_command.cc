@@ -1,6 +1,7 @@
 // `solobench run FILE…`: scenarios in, a results folder out (results.sqlite, reports, episode
 // exports). Ctrl-C stops cleanly: finished episodes are kept and --resume continues.
 #include <csignal>
+#include <fstream>
 #include <iostream>
 #include <thread>
 
@@ -10,6 +11,7 @@
 #include "harness/run/outputs.h"
 #include "reports/json_reporter.h"
 #include "reports/provenance.h"
+#include "reports/trajectory_csv.h"
 
 namespace solobench::cli {
 
@@ -25,6 +27,17 @@ void OnSigint(int) {
   }
 }
 
+// index.csv: which kept trajectory file belongs to which episode.
+void WriteTrajectoryIndex(const std::vector<metrics::EpisodeRecord>& records,
+                          const std::filesystem::path& dir) {
+  if (!std::filesystem::exists(dir)) return;
+  std::ofstream out(dir / "index.csv", std::ios::binary);
+  reports::WriteTrajectoryIndexHeader(out);
+  for (const auto& r : records)
+    if (std::filesystem::exists(dir / (r.job_hash + ".csv")))
+      reports::WriteTrajectoryIndexLine(r, r.job_hash + ".csv", out);
+}
+
 struct RunCliOptions {
   std::vector<std::string> files;
   std::string out;
@@ -34,6 +47,7 @@ struct RunCliOptions {
   bool resume = false;
   std::string shard;
   std::string formats;
+  int trajectories = 1;
 };
 
 int Run(const RunCliOptions& o, const GlobalOptions& global, const std::vector<std::string>& argv) {
@@ -85,6 +99,8 @@ int Run(const RunCliOptions& o, const GlobalOptions& global, const std::vector<s
   ro.cancel = &g_interrupted;
   ro.progress = &std::cerr;
   ro.interactive = run::Progress::InteractiveStderr();
+  ro.keep_trajectories = run::FirstJobsPerGroup(jobs, o.trajectories);
+  ro.trajectory_dir = dir / "trajectories";
   std::cerr << "solobench run: " << jobs.size() << " episodes on " << ro.threads << " threads -> "
             << db.string() << "\n";
   std::signal(SIGINT, OnSigint);
@@ -99,6 +115,7 @@ int Run(const RunCliOptions& o, const GlobalOptions& global, const std::vector<s
   std::vector<metrics::EpisodeRecord> records;
   for (auto& r : store.Records())
     if (mine.count(r.job_hash)) records.push_back(std::move(r));
+  WriteTrajectoryIndex(records, ro.trajectory_dir);
   run::OutputRequest req;
   req.dir = dir;
   req.formats = formats;
@@ -125,7 +142,11 @@ void AddRunCommand(CLI::App& app, const GlobalOptions& global, int& exit_code) {
       ->check(CLI::PositiveNumber);
   cmd->add_flag("--resume", o->resume, "continue the run in --out, skipping stored episodes");
   cmd->add_option("--shard", o->shard, "run only shard i of N (i/N), for job arrays");
-  cmd->add_option("--format", o->formats, "report formats, comma-separated: md,csv,json,tex");
+  cmd->add_option("--format", o->formats, "report formats, comma-separated: md,csv,json,tex,junit");
+  cmd->add_option("--trajectories", o->trajectories,
+                  "episodes per group whose series go to DIR/trajectories/ (plots, renders)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   cmd->callback([o, &global, &exit_code, cmd] {
     std::vector<std::string> argv = {"solobench", "run"};
     for (const auto& a : cmd->remaining()) argv.push_back(a);

@@ -1,12 +1,42 @@
 #include "harness/run/executor.h"
 
+#include "reports/trajectory_csv.h"
+
 #include <chrono>
 #include <condition_variable>
 #include <deque>
+#include <fstream>
 #include <mutex>
 #include <thread>
 
 namespace solobench::run {
+
+namespace {
+
+// Written beside and renamed into place, so a killed run never leaves half a file.
+void WriteTrajectory(const metrics::Trajectory& traj, const std::filesystem::path& dir,
+                     const std::string& hash) {
+  std::filesystem::create_directories(dir);
+  const auto tmp = dir / (hash + ".csv.part");
+  {
+    std::ofstream out(tmp, std::ios::binary);
+    reports::WriteTrajectoryCsv(traj, out);
+  }
+  std::filesystem::rename(tmp, dir / (hash + ".csv"));
+}
+
+}  // namespace
+
+std::set<std::string> FirstJobsPerGroup(const std::vector<EpisodeJob>& jobs, int per_group) {
+  std::map<std::string, int> seen;
+  std::set<std::string> keep;
+  for (const auto& j : jobs) {
+    const std::string group =
+        j.scenario + '\x1f' + j.robot + '\x1f' + j.variant + '\x1f' + j.gait + '\x1f' + j.condition;
+    if (seen[group]++ < per_group) keep.insert(j.hash);
+  }
+  return keep;
+}
 
 RunResources LoadResources(const std::vector<EpisodeJob>& jobs,
                            const std::filesystem::path& robots_dir) {
@@ -22,7 +52,8 @@ RunResources LoadResources(const std::vector<EpisodeJob>& jobs,
 }
 
 metrics::EpisodeRecord RunJob(const EpisodeJob& job, const RunResources& resources,
-                              const std::atomic<bool>* cancel, bool* cancelled) {
+                              const std::atomic<bool>* cancel, bool* cancelled,
+                              metrics::Trajectory* trajectory) {
   metrics::EpisodeRecord rec;
   rec.job_hash = job.hash;
   rec.scenario = job.scenario;
@@ -48,6 +79,7 @@ metrics::EpisodeRecord RunJob(const EpisodeJob& job, const RunResources& resourc
     rec.reason = out.reason;
     rec.end_time_s = out.trajectory.end_time_s;
     rec.metrics = out.metrics;
+    if (trajectory) *trajectory = out.trajectory;
   } catch (const std::exception& e) {
     rec.status = sim::ToString(sim::EpisodeStatus::kError);
     rec.reason = e.what();
@@ -84,8 +116,13 @@ RunSummary RunJobs(const std::vector<EpisodeJob>& jobs, const RunResources& reso
     workers.emplace_back([&] {
       for (size_t i; !stop.load() && !cancelled() && (i = next.fetch_add(1)) < todo.size();) {
         bool dropped = false;
-        metrics::EpisodeRecord rec = RunJob(*todo[i], resources, &stop, &dropped);
+        const bool keep = options.keep_trajectories.count(todo[i]->hash) > 0;
+        metrics::Trajectory traj;
+        metrics::EpisodeRecord rec =
+            RunJob(*todo[i], resources, &stop, &dropped, keep ? &traj : nullptr);
         if (dropped) break;  // cut short by Ctrl-C: incomplete, not stored
+        if (keep && !traj.samples.empty())
+          WriteTrajectory(traj, options.trajectory_dir, rec.job_hash);
         std::lock_guard<std::mutex> lock(mutex);
         finished.emplace_back(std::move(rec), todo[i]->index);
         ready.notify_one();

@@ -9,6 +9,7 @@
 #include <map>
 #include <memory>
 #include <ostream>
+#include <set>
 #include <vector>
 
 #include "harness/episode/policy.h"
@@ -35,6 +36,9 @@ struct RunOptions {
   const std::atomic<bool>* cancel = nullptr;  // Ctrl-C: stop taking jobs, drop in-flight ones
   std::ostream* progress = nullptr;           // null: silent
   bool interactive = false;
+  // Jobs whose trajectory is written to trajectory_dir/<hash>.csv (for plots and renders).
+  std::set<std::string> keep_trajectories;
+  std::filesystem::path trajectory_dir;
 };
 
 struct RunSummary {
@@ -52,7 +56,13 @@ RunSummary RunJobs(const std::vector<EpisodeJob>& jobs, const RunResources& reso
                    ResultStore& store, int64_t run_id, const RunOptions& options);
 
 // The record of a finished episode (no store involved), for tests and single runs.
+// `trajectory` (may be null) receives the recorded series.
 metrics::EpisodeRecord RunJob(const EpisodeJob& job, const RunResources& resources,
-                              const std::atomic<bool>* cancel, bool* cancelled);
+                              const std::atomic<bool>* cancel, bool* cancelled,
+                              metrics::Trajectory* trajectory = nullptr);
+
+// The first `per_group` jobs (in list order) of each scenario, robot, variant, gait and
+// condition: the episodes whose trajectories a run keeps.
+std::set<std::string> FirstJobsPerGroup(const std::vector<EpisodeJob>& jobs, int per_group);
 
 }  // namespace solobench::run

@@ -102,6 +102,10 @@ TEST(RunE2E, SameRowsBitForBitWithOneAndTwoThreads) {
   for (const char* f : {"report.md", "report.json", "report.csv", "episodes.csv", "episodes.jsonl"})
     EXPECT_TRUE(std::filesystem::exists(a / f)) << f;
   EXPECT_NE(ReadAll(a / "report.md").find("terrain=uneven"), std::string::npos);
+  // one kept trajectory per group (2 terrains × 3 robot variants), listed in the index
+  const std::string index = ReadAll(a / "trajectories" / "index.csv");
+  EXPECT_EQ(std::count(index.begin(), index.end(), '\n'), 7) << index;
+  EXPECT_EQ(ReadAll(a / "trajectories" / "index.csv"), ReadAll(b / "trajectories" / "index.csv"));
 }
 
 TEST(RunE2E, KilledAndResumedGivesTheUninterruptedRows) {
