@@ -34,12 +34,14 @@ RobotState Observe(const World& world) {
   const std::vector<Eigen::Isometry3d> X_WL = world.LinkPoses();
   s.link_contacts = world.Contacts();
   const auto& contacts = s.link_contacts;
+  std::vector<std::pair<int, Eigen::Vector3d>> feet;
   for (int link : model.foot_links) {
+    feet.emplace_back(link, X_WL[link].translation());
     s.p_WF.push_back(X_WL[link].translation());
-    s.v_WF_W.push_back(world.LinkPointVelocity(link, X_WL[link].translation()));
     s.foot_contact.push_back(contacts[link].in_contact);
     s.foot_force_W.push_back(contacts[link].force_W);
   }
+  s.v_WF_W = world.LinkPointVelocities(feet);
   return s;
 }
 

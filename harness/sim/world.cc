@@ -380,21 +380,27 @@ std::vector<Eigen::Isometry3d> World::LinkPoses() const {
   return X_WL;
 }
 
-Eigen::Vector3d World::LinkPointVelocity(int link, const Eigen::Vector3d& p_W) const {
+std::vector<Eigen::Vector3d> World::LinkPointVelocities(
+    const std::vector<std::pair<int, Eigen::Vector3d>>& points_W) const {
   Impl& im = *impl_;
-  const int b = im.link_body[link];
   const int n = im.mb->getNumLinks() + 1;
   btAlignedObjectArray<btVector3> omega, vel;
   omega.resize(n);
   vel.resize(n);
   im.mb->compTreeLinkVelocities(&omega[0], &vel[0]);  // in each body's COM frame
   im.mb->forwardKinematics(im.scratch_q, im.scratch_m);
-  const btTransform X_WB =
-      b == 0 ? im.mb->getBaseWorldTransform() : im.mb->getLink(b - 1).m_cachedWorldTransform;
-  const Eigen::Matrix3d R_WB = ToEigen(X_WB).linear();
-  const Eigen::Vector3d w_W = R_WB * ToEigen(omega[b]);
-  const Eigen::Vector3d v_W = R_WB * ToEigen(vel[b]);
-  return v_W + w_W.cross(p_W - ToEigen(X_WB.getOrigin()));
+  std::vector<Eigen::Vector3d> out;
+  out.reserve(points_W.size());
+  for (const auto& [link, p_W] : points_W) {
+    const int b = im.link_body[link];
+    const btTransform X_WB =
+        b == 0 ? im.mb->getBaseWorldTransform() : im.mb->getLink(b - 1).m_cachedWorldTransform;
+    const Eigen::Matrix3d R_WB = ToEigen(X_WB).linear();
+    const Eigen::Vector3d w_W = R_WB * ToEigen(omega[b]);
+    const Eigen::Vector3d v_W = R_WB * ToEigen(vel[b]);
+    out.push_back(v_W + w_W.cross(p_W - ToEigen(X_WB.getOrigin())));
+  }
+  return out;
 }
 
 std::vector<LinkContact> World::Contacts() const {

@@ -83,7 +83,9 @@ class World {
   Eigen::VectorXd dq() const;                          // joint velocities, rad/s
   const Eigen::VectorXd& tau() const { return tau_; }  // drive torque of the last step, N·m
   std::vector<Eigen::Isometry3d> LinkPoses() const;    // X_WL per model link
-  Eigen::Vector3d LinkPointVelocity(int link, const Eigen::Vector3d& p_W) const;
+  // World velocity of points fixed to model links, (link, p_W) pairs: one tree pass for all.
+  std::vector<Eigen::Vector3d> LinkPointVelocities(
+      const std::vector<std::pair<int, Eigen::Vector3d>>& points_W) const;
   // Ground contact per model link (feet, bases, ...), from the last step's contact manifolds.
   std::vector<LinkContact> Contacts() const;
   // Whether joint j of joint_order is simulated as a degree of freedom (not locked).

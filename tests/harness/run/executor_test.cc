@@ -10,6 +10,18 @@
 namespace solobench::run {
 namespace {
 
+// Removes this binary's temporary folder when the tests end.
+class TempCleanup : public ::testing::Environment {
+ public:
+  void TearDown() override {
+    std::error_code ec;
+    std::filesystem::remove_all(
+        std::filesystem::temp_directory_path() / ("solobench_exec_" + std::to_string(::getpid())),
+        ec);
+  }
+};
+const auto* const kTempCleanup = ::testing::AddGlobalTestEnvironment(new TempCleanup);
+
 std::filesystem::path TempDb(const std::string& name) {
   const auto dir =
       std::filesystem::temp_directory_path() / ("solobench_exec_" + std::to_string(::getpid()));

@@ -10,6 +10,18 @@
 namespace solobench::sim {
 namespace {
 
+// Removes this binary's temporary folder when the tests end.
+class TempCleanup : public ::testing::Environment {
+ public:
+  void TearDown() override {
+    std::error_code ec;
+    std::filesystem::remove_all(std::filesystem::temp_directory_path() /
+                                    ("solobench_bad_urdf_" + std::to_string(::getpid())),
+                                ec);
+  }
+};
+const auto* const kTempCleanup = ::testing::AddGlobalTestEnvironment(new TempCleanup);
+
 const std::filesystem::path kRobots = std::filesystem::path(SOLOBENCH_SOURCE_DIR) / "robots";
 
 TEST(RobotModel, DofCountsAndJointOrder) {
