@@ -22,7 +22,7 @@ std::string XmlEscape(const std::string& text) {
         out += "&quot;";
         break;
       case '\'':
-        out += "&apos;";
+        out += "&#39;";  // valid in XML and in every HTML version
         break;
       default:
         if (c >= 0x20 || c == '\n' || c == '\t') out += static_cast<char>(c);

@@ -26,7 +26,8 @@ class JUnitReporter : public Reporter {
   std::vector<metrics::EpisodeRecord> records_;
 };
 
-// Text safe in an XML attribute or element: & < > " ' escaped, control characters dropped.
+// Text safe in an XML or HTML attribute or element: & < > " ' escaped, control characters
+// dropped.
 std::string XmlEscape(const std::string& text);
 
 }  // namespace solobench::reports

@@ -8,6 +8,7 @@
 
 #include "harness/cli/bench_util.h"
 #include "harness/cli/cli.h"
+#include "harness/policy/onnx_model.h"
 #include "harness/sim/simulation.h"
 #include "metrics/statistics.h"
 #include "reports/text_table.h"
@@ -112,6 +113,15 @@ void AddBenchCommand(CLI::App& app, const GlobalOptions& global, int& exit_code)
       }
     }
     t.Print(std::cout, o->markdown);
+    // the policy's share of a control step: a [128,128,128] ELU actor with 33 inputs
+    const auto actor = std::filesystem::path(SOLOBENCH_SOURCE_DIR) /
+                       "tests/harness/policy/fixtures/solo9_actor.onnx";
+    if (std::filesystem::exists(actor)) {
+      const auto model = policy::OnnxModel::Load(actor, 33);
+      std::cout << "\nONNX inference, [128,128,128] ELU MLP, 33 inputs, 1 thread: "
+                << reports::Fmt("%.2f", policy::MicrosecondsPerAction(*model, 20000))
+                << " µs per action (median of batch means)\n";
+    }
     exit_code = 0;
   });
 }

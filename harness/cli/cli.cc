@@ -2,11 +2,16 @@
 
 #include <iostream>
 
+#include "harness/policy/onnx_policy.h"
+#include "harness/train/tg_policy.h"
 #include "robots/robot_spec.h"
 
 namespace solobench::cli {
 
 int Main(int argc, char** argv) {
+  // policy backends beyond the built-in stand-ins
+  policy::RegisterOnnxBackend();
+  train::RegisterTgBackend();
   CLI::App app{
       "solobench: headless evaluation harness for solo8 / solo9 / solo12 locomotion in Bullet"};
   app.require_subcommand(1);
@@ -21,6 +26,9 @@ int Main(int argc, char** argv) {
   AddRunCommand(app, global, exit_code);
   AddValidateCommand(app, global, exit_code);
   AddReportCommand(app, global, exit_code);
+  AddRenderCommand(app, global, exit_code);
+  AddTrainCommand(app, global, exit_code);
+  AddPolicyCommand(app, global, exit_code);
   AddRobotsCommand(app, global, exit_code);
   AddStandCommand(app, global, exit_code);
   AddBenchCommand(app, global, exit_code);

@@ -19,6 +19,9 @@ void AddBenchCommand(CLI::App& app, const GlobalOptions& global, int& exit_code)
 void AddRunCommand(CLI::App& app, const GlobalOptions& global, int& exit_code);
 void AddReportCommand(CLI::App& app, const GlobalOptions& global, int& exit_code);
 void AddValidateCommand(CLI::App& app, const GlobalOptions& global, int& exit_code);
+void AddPolicyCommand(CLI::App& app, const GlobalOptions& global, int& exit_code);
+void AddRenderCommand(CLI::App& app, const GlobalOptions& global, int& exit_code);
+void AddTrainCommand(CLI::App& app, const GlobalOptions& global, int& exit_code);
 
 // Entry point: parses, runs, and turns exceptions into a message and exit code 2.
 int Main(int argc, char** argv);

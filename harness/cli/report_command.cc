@@ -1,5 +1,7 @@
 // `solobench report DIR` regenerates a results folder's reports from its store;
 // `solobench export DIR` writes its episode rows as CSV or JSONL.
+// `report DIR --plots` also draws DIR/plots/ (gnuplot); `--html` writes DIR/html/index.html with
+// its plots, renders and failed-episode gallery.
 #include <fstream>
 #include <iostream>
 
@@ -7,7 +9,9 @@
 #include "harness/run/outputs.h"
 #include "harness/run/result_store.h"
 #include "reports/csv_reporter.h"
+#include "reports/html_report.h"
 #include "reports/json_reporter.h"
+#include "reports/plots.h"
 
 namespace solobench::cli {
 
@@ -41,9 +45,23 @@ reports::RunContext ContextOf(const run::ResultStore& store) {
   return c;
 }
 
+// Learning curves of the (robot, gait) pairs the records hold, where training left one.
+std::vector<std::pair<std::string, std::filesystem::path>> LearningCurves(
+    const std::vector<metrics::EpisodeRecord>& records, const std::filesystem::path& robots_dir) {
+  std::vector<std::pair<std::string, std::filesystem::path>> out;
+  for (const auto& r : records) {
+    const auto file = robots_dir / r.robot / "policies" / r.gait / "learning_curve.csv";
+    const std::string label = r.robot + " " + r.gait;
+    bool seen = false;
+    for (const auto& [l, f] : out) seen |= l == label;
+    if (!seen && !r.gait.empty() && std::filesystem::exists(file)) out.emplace_back(label, file);
+  }
+  return out;
+}
+
 }  // namespace
 
-void AddReportCommand(CLI::App& app, const GlobalOptions&, int& exit_code) {
+void AddReportCommand(CLI::App& app, const GlobalOptions& global, int& exit_code) {
   auto dir = std::make_shared<std::string>();
   auto formats = std::make_shared<std::string>("md,csv,json");
   auto group_by = std::make_shared<std::vector<std::string>>();
@@ -53,13 +71,38 @@ void AddReportCommand(CLI::App& app, const GlobalOptions&, int& exit_code) {
   cmd->add_option("--group-by", *group_by,
                   "record columns (scenario, robot, variant, gait, policy, condition_label, "
                   "condition.KEY, ...)");
-  cmd->callback([=, &exit_code] {
+  auto html = std::make_shared<bool>(false);
+  auto plots = std::make_shared<bool>(false);
+  cmd->add_flag("--html", *html, "also write DIR/html/index.html with its plots and renders");
+  cmd->add_flag("--plots", *plots, "also draw the plots into DIR/plots/ (needs gnuplot)");
+  cmd->callback([=, &global, &exit_code] {
     run::ResultStore store(StoreIn(*dir), run::ResultStore::Mode::kReadOnly);
+    const auto records = store.Records();
+    const auto context = ContextOf(store);
     run::OutputRequest req;
     req.dir = *dir;
     req.formats = run::ParseFormats(*formats);
     req.group_by = *group_by;
-    run::WriteOutputs(store.Records(), ContextOf(store), req, std::cout);
+    run::WriteOutputs(records, context, req, std::cout);
+    reports::ResultPlotsRequest plot_request;
+    plot_request.trajectories_dir = std::filesystem::path(*dir) / "trajectories";
+    plot_request.learning_curves = LearningCurves(records, global.robots_dir);
+    if (*plots) {
+      const auto drawn =
+          reports::PlotResults(records, plot_request, std::filesystem::path(*dir) / "plots");
+      std::cout << "drew " << drawn.size() << " plots in " << *dir << "/plots\n";
+    }
+    if (*html) {
+      reports::HtmlReportRequest h;
+      h.results_dir = *dir;
+      if (!group_by->empty()) h.groupings = {*group_by};
+      h.run_provenance = store.RunProvenance();
+      h.plot_request = plot_request;
+      const auto page =
+          reports::WriteHtmlReport(records, context, h, std::filesystem::path(*dir) / "html");
+      std::cout << "wrote " << page.index.string() << " (" << page.plots.size() << " plots, "
+                << page.renders.size() << " renders)\n";
+    }
     exit_code = 0;
   });
 

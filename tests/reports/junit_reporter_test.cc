@@ -59,7 +59,7 @@ TEST(JUnitReporter, OneCasePerEpisodeFailuresCarryTheReason) {
 }
 
 TEST(JUnitReporter, XmlEscapeDropsControlCharacters) {
-  EXPECT_EQ(XmlEscape(std::string("a\x01<b>'") + "\n"), "a&lt;b&gt;&apos;\n");
+  EXPECT_EQ(XmlEscape(std::string("a\x01<b>'") + "\n"), "a&lt;b&gt;&#39;\n");
 }
 
 }  // namespace

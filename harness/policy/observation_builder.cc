@@ -1,0 +1,125 @@
+#include "harness/policy/observation_builder.h"
+
+#include <stdexcept>
+
+namespace solobench::policy {
+
+const std::vector<std::string>& ObsTermNames() {
+  static const std::vector<std::string> names = {
+      "base_lin_vel", "base_ang_vel", "projected_gravity", "base_quat",       "commands",
+      "dof_pos",      "dof_vel",      "actions",           "previous_targets"};
+  return names;
+}
+
+const std::string& ObsTermName(ObsTerm term) {
+  return ObsTermNames().at(static_cast<size_t>(term));
+}
+
+int ObsTermWidth(ObsTerm term, int num_dofs) {
+  switch (term) {
+    case ObsTerm::kBaseLinVel:
+    case ObsTerm::kBaseAngVel:
+    case ObsTerm::kProjectedGravity:
+      return 3;
+    case ObsTerm::kBaseQuat:
+      return 4;
+    case ObsTerm::kCommands:
+      return 2;
+    default:
+      return num_dofs;
+  }
+}
+
+std::vector<ObsSlice> ObservationLayout(const std::vector<ObsTermSpec>& terms, int num_dofs) {
+  std::vector<ObsSlice> out;
+  int at = 0;
+  for (const auto& t : terms) {
+    const int w = ObsTermWidth(t.term, num_dofs);
+    out.push_back({ObsTermName(t.term), at, at + w});
+    at += w;
+  }
+  return out;
+}
+
+int ObservationWidth(const std::vector<ObsTermSpec>& terms, int num_dofs) {
+  int n = 0;
+  for (const auto& t : terms) n += ObsTermWidth(t.term, num_dofs);
+  return n;
+}
+
+ObservationBuilder::ObservationBuilder(std::vector<ObsTermSpec> terms, Eigen::VectorXd q_default,
+                                       double clip_observations)
+    : terms_(std::move(terms)), q_default_(std::move(q_default)), clip_(clip_observations) {
+  for (const auto& t : terms_) {
+    const int w = ObsTermWidth(t.term, num_dofs());
+    if (t.scale.size() == 1) {
+      scales_.push_back(Eigen::VectorXd::Constant(w, t.scale[0]));
+    } else if (static_cast<int>(t.scale.size()) == w) {
+      scales_.push_back(Eigen::Map<const Eigen::VectorXd>(t.scale.data(), w));
+    } else {
+      throw std::invalid_argument("observation term " + ObsTermName(t.term) + ": expected 1 or " +
+                                  std::to_string(w) + " scales, got " +
+                                  std::to_string(t.scale.size()));
+    }
+    size_ += w;
+  }
+}
+
+namespace {
+
+void CheckSize(const char* what, Eigen::Index got, int n) {
+  if (got != n)
+    throw std::invalid_argument(std::string("observation: expected ") + std::to_string(n) + " " +
+                                what + " values, got " + std::to_string(got));
+}
+
+}  // namespace
+
+void ObservationBuilder::Build(const sim::RobotState& state, const ObsInputs& inputs,
+                               double* obs) const {
+  const int n = num_dofs();
+  double* at = obs;
+  for (size_t i = 0; i < terms_.size(); ++i) {
+    const Eigen::VectorXd& scale = scales_[i];
+    Eigen::Map<Eigen::VectorXd> out(at, scale.size());
+    switch (terms_[i].term) {
+      case ObsTerm::kBaseLinVel:
+        out = state.v_WB_R;
+        break;
+      case ObsTerm::kBaseAngVel:
+        out = state.w_WB_R;
+        break;
+      case ObsTerm::kProjectedGravity:
+        out = state.gravity_R;
+        break;
+      case ObsTerm::kBaseQuat:
+        out = state.QuaternionXyzw();
+        break;
+      case ObsTerm::kCommands:
+        out << inputs.command.vx_m_s, inputs.command.yaw_rate_rad_s;
+        break;
+      case ObsTerm::kDofPos:
+        CheckSize("joint position", state.q.size(), n);
+        out = state.q - q_default_;
+        break;
+      case ObsTerm::kDofVel:
+        CheckSize("joint velocity", state.dq.size(), n);
+        out = state.dq;
+        break;
+      case ObsTerm::kActions:
+        CheckSize("previous action", inputs.previous_action ? inputs.previous_action->size() : 0,
+                  n);
+        out = *inputs.previous_action;
+        break;
+      case ObsTerm::kPreviousTargets:
+        CheckSize("previous target", inputs.previous_targets ? inputs.previous_targets->size() : 0,
+                  n);
+        out = *inputs.previous_targets;
+        break;
+    }
+    out = out.cwiseProduct(scale).cwiseMax(-clip_).cwiseMin(clip_);
+    at += scale.size();
+  }
+}
+
+}  // namespace solobench::policy

@@ -1,0 +1,94 @@
+// The observation vector a trained policy reads, built from the observed RobotState, the
+// velocity command and the policy's previous output, as the manifest lays it out.
+//
+// Terms (legged_gym names; widths for n joints; R = root link frame, see observation.h):
+//   base_lin_vel       3  v_WB_R, base linear velocity in R            (legged_gym scale 2.0)
+//   base_ang_vel       3  w_WB_R, base angular velocity in R           (legged_gym scale 0.25)
+//   projected_gravity  3  gravity_R, unit gravity direction in R       (1.0)
+//   base_quat          4  q_WR as (x, y, z, w), sign as the simulator gives it (the paper's
+//                         solo9 actor reads the quaternion)
+//   commands           2  (forward speed m/s, yaw rate rad/s)          (legged_gym 2.0, 0.25)
+//   dof_pos            n  q − q_default, joint order                   (1.0)
+//   dof_vel            n  dq                                           (0.05)
+//   actions            n  previous action, after clipping, before scaling (0 at episode start)
+//   previous_targets   n  previous joint position targets q*, rad = q_default + action_scale ·
+//                         previous action (the paper's "previous joint targets"; q_default at
+//                         episode start)
+// Each term is multiplied by its scale (one number, or one per component), the terms are
+// concatenated in manifest order, and the result is clipped to ±clip_observations.
+//
+// Widths: the paper's actor (base_quat, commands, dof_pos, dof_vel, previous_targets) is
+// 30 values for solo8, 33 for solo9, 42 for solo12.
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "harness/episode/commands.h"
+#include "harness/sim/observation.h"
+
+namespace solobench::policy {
+
+enum class ObsTerm {
+  kBaseLinVel,
+  kBaseAngVel,
+  kProjectedGravity,
+  kBaseQuat,
+  kCommands,
+  kDofPos,
+  kDofVel,
+  kActions,
+  kPreviousTargets,
+};
+
+// Names in ObsTerm order: "base_lin_vel", ..., "previous_targets".
+const std::vector<std::string>& ObsTermNames();
+const std::string& ObsTermName(ObsTerm term);
+// Values the term contributes for a robot with `num_dofs` joints.
+int ObsTermWidth(ObsTerm term, int num_dofs);
+
+struct ObsTermSpec {
+  ObsTerm term = ObsTerm::kBaseQuat;
+  std::vector<double> scale{1.0};  // one value for every component, or one per component
+};
+
+// One term's place in the vector, for `policy info`: values [begin, end).
+struct ObsSlice {
+  std::string name;
+  int begin = 0, end = 0;
+};
+std::vector<ObsSlice> ObservationLayout(const std::vector<ObsTermSpec>& terms, int num_dofs);
+int ObservationWidth(const std::vector<ObsTermSpec>& terms, int num_dofs);
+
+// What the observation reads besides the robot state.
+struct ObsInputs {
+  episode::CommandSample command;
+  const Eigen::VectorXd* previous_action = nullptr;   // n values
+  const Eigen::VectorXd* previous_targets = nullptr;  // n values, rad
+};
+
+class ObservationBuilder {
+ public:
+  // Throws std::invalid_argument when a scale has neither 1 nor the term's width values, or
+  // q_default has the wrong size.
+  ObservationBuilder(std::vector<ObsTermSpec> terms, Eigen::VectorXd q_default,
+                     double clip_observations);
+
+  int size() const { return size_; }
+  int num_dofs() const { return static_cast<int>(q_default_.size()); }
+  std::vector<ObsSlice> Layout() const { return ObservationLayout(terms_, num_dofs()); }
+
+  // Writes size() values to `obs`. No allocation. Throws std::invalid_argument when the state's
+  // joint vectors or the previous action/targets do not have num_dofs() values.
+  void Build(const sim::RobotState& state, const ObsInputs& inputs, double* obs) const;
+
+ private:
+  std::vector<ObsTermSpec> terms_;
+  std::vector<Eigen::VectorXd> scales_;  // per term, expanded to its width
+  Eigen::VectorXd q_default_;
+  double clip_ = 100;
+  int size_ = 0;
+};
+
+}  // namespace solobench::policy

@@ -1,0 +1,69 @@
+// The "onnx" policy backend: a trained network plus its manifest (manifest.h), run at the
+// control rate.
+//
+// PolicySpec.file names either the manifest (a .json file) or the network (an .onnx file), in
+// which case the manifest is `policy.json` in the same folder and its "file" must name that
+// network. The manifest's robot and joint order must match the simulated robot, the model's
+// input width the manifest's observation, and its output width the robot's DOF; all checked at
+// load. PolicySpec gains, when > 0, override the manifest's PD gains (for gain studies);
+// PolicySpec.params takes no keys.
+//
+// Each control step: build the observation (observation_builder.h), evaluate the network, clip
+// the action to ±clip_actions, then
+//   position_offset: q* = q_default + action_scale · a with the manifest's kp, kd;
+//   torque:          tau_ff = action_scale · a with kp = kd = 0.
+// The episode state keeps the clipped action and the targets for the next observation
+// (zeros and q_default at episode start, as legged_gym's reset).
+#pragma once
+
+#include <filesystem>
+#include <memory>
+
+#include "harness/episode/policy.h"
+#include "harness/policy/manifest.h"
+#include "harness/policy/observation_builder.h"
+#include "harness/policy/onnx_model.h"
+
+namespace solobench::policy {
+
+// A manifest and its network, with the model's input width checked against the manifest.
+struct PolicyFiles {
+  PolicyManifest manifest;
+  std::shared_ptr<const OnnxModel> model;
+};
+// `file`: a manifest, or an .onnx with policy.json beside it (see above). Throws
+// std::runtime_error naming the file at fault.
+PolicyFiles LoadPolicyFiles(const std::filesystem::path& file);
+// The manifest path for `file`: itself for .json, policy.json beside it for anything else.
+std::filesystem::path ManifestPathFor(const std::filesystem::path& file);
+
+class OnnxPolicy : public episode::Policy {
+ public:
+  OnnxPolicy(const episode::PolicySpec& spec, const sim::RobotModel& robot);
+  OnnxPolicy(PolicyFiles files, const sim::RobotModel& robot);
+
+  std::string name() const override { return "onnx"; }
+  std::unique_ptr<episode::PolicyState> NewEpisode() const override;
+  void Act(episode::PolicyState& state, const sim::RobotState& observed,
+           const episode::CommandSample& command,
+           std::vector<sim::JointCommand>* out) const override;
+
+  const PolicyManifest& manifest() const { return files_.manifest; }
+  const OnnxModel& model() const { return *files_.model; }
+  const ObservationBuilder& observation() const { return builder_; }
+  // The rate the policy was trained at; the episode's control rate should equal it.
+  double control_hz() const { return files_.manifest.control_hz; }
+  double kp_Nm_per_rad() const { return kp_; }
+  double kd_Nm_s_per_rad() const { return kd_; }
+
+ private:
+  PolicyFiles files_;
+  ObservationBuilder builder_;
+  Eigen::VectorXd q_default_;
+  double kp_ = 0, kd_ = 0;
+};
+
+// Registers "onnx" with episode::RegisterPolicyBackend; call once at program start.
+void RegisterOnnxBackend();
+
+}  // namespace solobench::policy

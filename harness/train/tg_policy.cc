@@ -1,0 +1,303 @@
+#include "harness/train/tg_policy.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <numbers>
+#include <stdexcept>
+
+namespace solobench::train {
+
+namespace {
+
+constexpr std::array<const char*, 4> kLegNames = {"FL", "FR", "HL", "HR"};
+
+double Clip(double v, double lo, double hi) { return std::min(hi, std::max(lo, v)); }
+
+std::vector<double> ToStd(const Eigen::VectorXd& v) { return {v.data(), v.data() + v.size()}; }
+
+Eigen::VectorXd ToEigen(const std::vector<double>& v) {
+  return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
+}
+
+template <typename T>
+T Field(const nlohmann::ordered_json& j, const char* key, const char* where) {
+  if (!j.contains(key))
+    throw std::runtime_error(std::string("tg policy: missing field ") + where + "." + key);
+  try {
+    return j.at(key).get<T>();
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(std::string("tg policy: bad field ") + where + "." + key + ": " +
+                             e.what());
+  }
+}
+
+}  // namespace
+
+const char* ToString(Gait gait) {
+  switch (gait) {
+    case Gait::kTrot:
+      return "trot";
+    case Gait::kLeap:
+      return "leap";
+    case Gait::kCrawl:
+      return "crawl";
+  }
+  return "trot";
+}
+
+Gait ParseGait(const std::string& name) {
+  if (name == "trot") return Gait::kTrot;
+  if (name == "leap") return Gait::kLeap;
+  if (name == "crawl") return Gait::kCrawl;
+  throw std::invalid_argument("unknown gait '" + name + "' (allowed: trot, leap, crawl)");
+}
+
+GaitShape GaitShapeFor(Gait gait) {
+  switch (gait) {
+    case Gait::kTrot:
+      return {{0.0, 0.5, 0.5, 0.0}, 0.5};
+    case Gait::kLeap:
+      return {{0.0, 0.0, 0.5, 0.5}, 0.5};
+    case Gait::kCrawl:
+      return {{0.0, 0.5, 0.75, 0.25}, 0.75};  // FL, HR, FR, HL: lateral sequence
+  }
+  return {};
+}
+
+TgPolicyParams DefaultTgParams(const sim::RobotModel& model, Gait gait) {
+  TgPolicyParams p;
+  p.robot = model.spec.name;
+  p.gait = gait;
+  for (const auto& j : model.joints) p.joint_order.push_back(j.name);
+  p.shape = GaitShapeFor(gait);
+  if (gait == Gait::kCrawl) {
+    p.tg.frequency_hz = 1.2;
+    p.tg.crouch_rad = 0.3;
+    p.tg.stride_per_mps = 0.35;
+  } else if (gait == Gait::kLeap) {
+    p.tg.frequency_hz = 2.5;
+  }
+  const int n = model.num_dofs();
+  const int in = ActorObsDim(n) + kPhaseFeatures;
+  p.feedback = Eigen::MatrixXd::Zero(n + kNumModulations, in);
+  p.obs_mean = Eigen::VectorXd::Zero(in);
+  p.obs_std = Eigen::VectorXd::Ones(in);
+  return p;
+}
+
+nlohmann::ordered_json TgParamsToJson(const TgPolicyParams& p) {
+  nlohmann::ordered_json j;
+  j["format"] = "solobench-tg-policy";
+  j["robot"] = p.robot;
+  j["gait"] = ToString(p.gait);
+  j["joint_order"] = p.joint_order;
+  j["gait_shape"] = {{"phase_offset_cycle", p.shape.phase_offset},
+                     {"duty_factor", p.shape.duty_factor}};
+  j["tg"] = {{"frequency_hz", p.tg.frequency_hz},     {"stride_rad", p.tg.stride_rad},
+             {"stride_per_mps", p.tg.stride_per_mps}, {"lift_rad", p.tg.lift_rad},
+             {"turn_per_radps", p.tg.turn_per_radps}, {"waist_rad", p.tg.waist_rad},
+             {"crouch_rad", p.tg.crouch_rad}};
+  j["modulation"] = {{"frequency_hz", p.modulation.frequency_hz},
+                     {"stride_rad", p.modulation.stride_rad},
+                     {"lift_rad", p.modulation.lift_rad},
+                     {"turn_rad", p.modulation.turn_rad}};
+  j["feedback_scale_rad"] = p.feedback_scale_rad;
+  std::vector<double> m;
+  for (int r = 0; r < p.feedback.rows(); ++r)
+    for (int c = 0; c < p.feedback.cols(); ++c) m.push_back(p.feedback(r, c));
+  j["feedback"] = {{"rows", p.feedback.rows()}, {"cols", p.feedback.cols()}, {"matrix", m}};
+  j["normalizer"] = {{"mean", ToStd(p.obs_mean)}, {"std", ToStd(p.obs_std)}};
+  j["pd"] = {{"kp_Nm_per_rad", p.kp_Nm_per_rad}, {"kd_Nm_s_per_rad", p.kd_Nm_s_per_rad}};
+  j["provenance"] = p.provenance;
+  return j;
+}
+
+TgPolicyParams TgParamsFromJson(const nlohmann::ordered_json& j) {
+  if (!j.is_object() || j.value("format", "") != "solobench-tg-policy")
+    throw std::runtime_error("tg policy: not a solobench-tg-policy file");
+  TgPolicyParams p;
+  p.robot = Field<std::string>(j, "robot", "");
+  p.gait = ParseGait(Field<std::string>(j, "gait", ""));
+  p.joint_order = Field<std::vector<std::string>>(j, "joint_order", "");
+  const auto& gs = j.at("gait_shape");
+  const auto off = Field<std::vector<double>>(gs, "phase_offset_cycle", "gait_shape");
+  if (off.size() != 4) throw std::runtime_error("tg policy: gait_shape.phase_offset_cycle: 4");
+  std::copy(off.begin(), off.end(), p.shape.phase_offset.begin());
+  p.shape.duty_factor = Field<double>(gs, "duty_factor", "gait_shape");
+  const auto& tg = j.at("tg");
+  p.tg.frequency_hz = Field<double>(tg, "frequency_hz", "tg");
+  p.tg.stride_rad = Field<double>(tg, "stride_rad", "tg");
+  p.tg.stride_per_mps = Field<double>(tg, "stride_per_mps", "tg");
+  p.tg.lift_rad = Field<double>(tg, "lift_rad", "tg");
+  p.tg.turn_per_radps = Field<double>(tg, "turn_per_radps", "tg");
+  p.tg.waist_rad = Field<double>(tg, "waist_rad", "tg");
+  p.tg.crouch_rad = Field<double>(tg, "crouch_rad", "tg");
+  const auto& mod = j.at("modulation");
+  p.modulation.frequency_hz = Field<double>(mod, "frequency_hz", "modulation");
+  p.modulation.stride_rad = Field<double>(mod, "stride_rad", "modulation");
+  p.modulation.lift_rad = Field<double>(mod, "lift_rad", "modulation");
+  p.modulation.turn_rad = Field<double>(mod, "turn_rad", "modulation");
+  p.feedback_scale_rad = Field<double>(j, "feedback_scale_rad", "");
+  const auto& fb = j.at("feedback");
+  const int rows = Field<int>(fb, "rows", "feedback"), cols = Field<int>(fb, "cols", "feedback");
+  const auto m = Field<std::vector<double>>(fb, "matrix", "feedback");
+  if (rows < 0 || cols < 0 || m.size() != static_cast<size_t>(rows) * cols)
+    throw std::runtime_error("tg policy: feedback.matrix must hold rows × cols values");
+  p.feedback.resize(rows, cols);
+  for (int r = 0; r < rows; ++r)
+    for (int c = 0; c < cols; ++c) p.feedback(r, c) = m[static_cast<size_t>(r) * cols + c];
+  const auto& nz = j.at("normalizer");
+  p.obs_mean = ToEigen(Field<std::vector<double>>(nz, "mean", "normalizer"));
+  p.obs_std = ToEigen(Field<std::vector<double>>(nz, "std", "normalizer"));
+  if (p.obs_mean.size() != cols || p.obs_std.size() != cols)
+    throw std::runtime_error("tg policy: normalizer mean/std must have feedback.cols values");
+  const auto& pd = j.at("pd");
+  p.kp_Nm_per_rad = Field<double>(pd, "kp_Nm_per_rad", "pd");
+  p.kd_Nm_s_per_rad = Field<double>(pd, "kd_Nm_s_per_rad", "pd");
+  if (j.contains("provenance")) p.provenance = j.at("provenance");
+  return p;
+}
+
+void SaveTgPolicy(const TgPolicyParams& p, const std::filesystem::path& file) {
+  const auto tmp = file.string() + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary);
+    if (!out) throw std::runtime_error(tmp + ": cannot write");
+    out << TgParamsToJson(p).dump(1) << "\n";
+  }
+  std::filesystem::rename(tmp, file);
+}
+
+TgPolicyParams LoadTgPolicy(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  if (!in) throw std::runtime_error(file.string() + ": cannot read tg policy");
+  try {
+    return TgParamsFromJson(nlohmann::ordered_json::parse(in));
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(file.string() + ": " + e.what());
+  }
+}
+
+TgPolicy::TgPolicy(TgPolicyParams params, const sim::RobotModel& model) : p_(std::move(params)) {
+  n_ = model.num_dofs();
+  if (p_.robot != model.spec.name)
+    throw std::invalid_argument("tg policy for robot " + p_.robot + ", not " + model.spec.name);
+  std::vector<std::string> order;
+  for (const auto& j : model.joints) order.push_back(j.name);
+  if (p_.joint_order != order)
+    throw std::invalid_argument("tg policy: joint_order differs from robot " + model.spec.name);
+  if (p_.num_outputs() != n_ + kNumModulations ||
+      p_.num_inputs() != ActorObsDim(n_) + kPhaseFeatures)
+    throw std::invalid_argument("tg policy: feedback matrix must be " +
+                                std::to_string(n_ + kNumModulations) + " × " +
+                                std::to_string(ActorObsDim(n_) + kPhaseFeatures));
+  default_q_.resize(n_);
+  for (int i = 0; i < n_; ++i) default_q_[i] = model.joints[i].default_rad;
+  waist_ = model.JointIndex("waist");
+  for (int k = 0; k < 4; ++k) {
+    const std::string leg = kLegNames[k];
+    legs_[k].haa = model.JointIndex(leg + "_HAA");
+    legs_[k].hfe = model.JointIndex(leg + "_HFE");
+    legs_[k].kfe = model.JointIndex(leg + "_KFE");
+    legs_[k].left = leg[1] == 'L';
+    if (legs_[k].hfe < 0 || legs_[k].kfe < 0)
+      throw std::invalid_argument("tg policy: robot lacks " + leg + "_HFE / " + leg + "_KFE");
+    legs_[k].knee_sign = default_q_[legs_[k].kfe] >= 0 ? 1.0 : -1.0;
+  }
+}
+
+std::unique_ptr<episode::PolicyState> TgPolicy::NewEpisode() const {
+  auto s = std::make_unique<TgState>();
+  s->prev_target = default_q_;
+  return s;
+}
+
+Eigen::VectorXd TgPolicy::TgOffsets(double phase, const episode::CommandSample& command,
+                                    const Eigen::Vector4d& mod, std::array<bool, 4>* swing,
+                                    std::array<double, 4>* progress) const {
+  Eigen::VectorXd off = Eigen::VectorXd::Zero(n_);
+  const double pi = std::numbers::pi;
+  const double duty = Clip(p_.shape.duty_factor, 0.05, 0.95);
+  const double stride =
+      p_.tg.stride_rad + p_.tg.stride_per_mps * command.vx_m_s + mod[1] * p_.modulation.stride_rad;
+  const double turn =
+      p_.tg.turn_per_radps * command.yaw_rate_rad_s + mod[3] * p_.modulation.turn_rad;
+  const double lift = std::max(0.0, p_.tg.lift_rad + mod[2] * p_.modulation.lift_rad);
+  for (int k = 0; k < 4; ++k) {
+    const Leg& leg = legs_[k];
+    double ph = phase - p_.shape.phase_offset[k];
+    ph -= std::floor(ph);
+    // Positive yaw (turn left): right legs take longer strides.
+    const double a = stride + (leg.left ? -turn : turn);
+    double hfe = 0, bend = p_.tg.crouch_rad;
+    bool sw = false;
+    double s = 0;
+    if (ph < duty) {
+      hfe = -a * std::cos(pi * ph / duty);
+    } else {
+      sw = true;
+      s = (ph - duty) / (1 - duty);
+      hfe = a * std::cos(pi * s);
+      bend += lift * std::sin(pi * s);
+    }
+    // Bend the knee further (its default sign) and let the hip follow by half.
+    off[leg.hfe] += hfe - leg.knee_sign * 0.5 * bend;
+    off[leg.kfe] += leg.knee_sign * bend;
+    if (swing) (*swing)[k] = sw;
+    if (progress) (*progress)[k] = s;
+  }
+  if (waist_ >= 0) off[waist_] += p_.tg.waist_rad * std::sin(2 * pi * phase);
+  return off;
+}
+
+void TgPolicy::Act(episode::PolicyState& state, const sim::RobotState& observed,
+                   const episode::CommandSample& command,
+                   std::vector<sim::JointCommand>* out) const {
+  auto& s = static_cast<TgState&>(state);
+  const double pi = std::numbers::pi;
+  // Actor observation, then the TG phase.
+  const int in = p_.num_inputs();
+  Eigen::VectorXd x(in);
+  x.segment<4>(0) = observed.QuaternionXyzw();
+  x[4] = command.vx_m_s;
+  x[5] = command.yaw_rate_rad_s;
+  x.segment(6, n_) = observed.q - default_q_;
+  x.segment(6 + n_, n_) = observed.dq;
+  x.segment(6 + 2 * n_, n_) = s.prev_target - default_q_;
+  x[in - 2] = std::sin(2 * pi * s.phase);
+  x[in - 1] = std::cos(2 * pi * s.phase);
+  s.last_input = x;
+  Eigen::VectorXd z(in);
+  for (int i = 0; i < in; ++i)
+    z[i] = Clip((x[i] - p_.obs_mean[i]) / std::max(p_.obs_std[i], 1e-8), -5.0, 5.0);
+  const Eigen::VectorXd u = p_.feedback * z;
+  Eigen::Vector4d mod;
+  for (int m = 0; m < kNumModulations; ++m) mod[m] = Clip(u[n_ + m], -1.0, 1.0);
+
+  // Advance the phase over the time since the last step (none on the first).
+  const double dt = s.started ? std::max(0.0, observed.t_s - s.last_t_s) : 0.0;
+  s.started = true;
+  s.last_t_s = observed.t_s;
+  const double f = std::max(0.2, p_.tg.frequency_hz + mod[0] * p_.modulation.frequency_hz);
+  s.phase += f * dt;
+  s.phase -= std::floor(s.phase);
+
+  const Eigen::VectorXd tg = TgOffsets(s.phase, command, mod, &s.swing, &s.swing_progress);
+  out->resize(n_);
+  for (int i = 0; i < n_; ++i) {
+    const double q = default_q_[i] + tg[i] + p_.feedback_scale_rad * Clip(u[i], -1.0, 1.0);
+    (*out)[i] = {q, 0.0, p_.kp_Nm_per_rad, p_.kd_Nm_s_per_rad, 0.0};
+    s.prev_target[i] = q;
+  }
+}
+
+void RegisterTgBackend() {
+  episode::RegisterPolicyBackend(
+      "tg", [](const episode::PolicySpec& spec, const sim::RobotModel& model) {
+        if (spec.file.empty()) throw std::invalid_argument("tg policy: 'file' is required");
+        return std::make_unique<TgPolicy>(LoadTgPolicy(spec.file), model);
+      });
+}
+
+}  // namespace solobench::train

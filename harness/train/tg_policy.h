@@ -1,0 +1,146 @@
+// The "tg" policy backend: a Policies-Modulating-Trajectory-Generators (Iscen et al. 2018)
+// controller, the project's own trained policy type.
+//
+//   phase    one global phase φ ∈ [0, 1) advancing at f = frequency_hz + Δf; leg k runs at
+//            φ_k = φ − phase_offset[k], so it lags FL by phase_offset[k] cycles (see GaitShape)
+//   TG       per leg, joint offsets around the default pose: stance (φ_k < duty) sweeps HFE from
+//            −A to +A (foot front to back) as −A·cos(π s); swing sweeps it back as +A·cos(π s)
+//            and bends the knee by lift·sin(π s) (HFE follows by half, so the foot rises under
+//            the hip). A = stride_rad + stride_per_mps·vx_cmd + ΔA, minus/plus the turn term
+//            (turn_per_radps·yaw_cmd + Δturn) on the left/right legs. crouch_rad bends every knee
+//            the same way (crawl's lowered base). The waist (solo9) gets waist_rad·sin(2π φ).
+//   feedback u = M · clip((x − mean) / std, ±5), x = actor observation (base quaternion xyzw 4,
+//            commands vx and yaw rate 2, q − q_default, dq, previous joint targets − q_default;
+//            REFERENCE.md §2: 30 / 33 / 42 values) followed by the TG phase (sin 2πφ, cos 2πφ).
+//            u's first n entries (clipped ±1, times feedback_scale_rad) are added to the joint
+//            targets; the last four modulate the TG: Δf, ΔA, Δlift, Δturn (clipped ±1 times
+//            the modulation scales).
+//   output   q_target = q_default + TG + feedback, tracked by PD (kp, kd) with no feed-forward.
+//
+// Parameter file (JSON): {"format": "solobench-tg-policy", "robot", "gait", "joint_order",
+// "tg": {...}, "modulation": {...}, "feedback": {"rows", "cols", "matrix" (row-major)},
+// "normalizer": {"mean", "std"}, "pd": {"kp_Nm_per_rad", "kd_Nm_s_per_rad"},
+// "feedback_scale_rad", "provenance": {...}}.
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "harness/episode/policy.h"
+
+namespace solobench::train {
+
+enum class Gait { kTrot, kLeap, kCrawl };
+const char* ToString(Gait gait);          // "trot", "leap", "crawl"
+Gait ParseGait(const std::string& name);  // throws std::invalid_argument listing the names
+
+// The fixed (not trained) shape of a gait: per-foot phase lag behind FL in cycles, in
+// kFootOrder (FL, FR, HL, HR), as metrics::GaitPattern's phase_offset_cycle; duty factor (stance
+// fraction of a cycle).
+struct GaitShape {
+  std::array<double, 4> phase_offset{};
+  double duty_factor = 0.5;
+};
+// trot: FL+HR at 0, FR+HL at 0.5; leap: front pair 0, hind pair 0.5; crawl: four-beat walk
+// FL 0, HR 0.25, FR 0.5, HL 0.75 (lateral sequence) with duty 0.75.
+GaitShape GaitShapeFor(Gait gait);
+
+struct TgParams {
+  double frequency_hz = 2.5;
+  double stride_rad = 0.05;      // HFE half-sweep at zero command
+  double stride_per_mps = 0.25;  // extra half-sweep per m/s of commanded forward speed
+  double lift_rad = 0.4;         // knee bend at mid-swing
+  double turn_per_radps = 0.2;   // stride difference right − left per rad/s of yaw command / 2
+  double waist_rad = 0;          // waist oscillation amplitude (solo9)
+  double crouch_rad = 0;         // constant knee bend (crawl: lowered base)
+};
+
+struct ModulationScales {
+  double frequency_hz = 0.5;
+  double stride_rad = 0.1;
+  double lift_rad = 0.1;
+  double turn_rad = 0.1;
+};
+inline constexpr int kNumModulations = 4;
+inline constexpr int kPhaseFeatures = 2;
+
+// Everything a tg policy file holds.
+struct TgPolicyParams {
+  std::string robot;
+  Gait gait = Gait::kTrot;
+  std::vector<std::string> joint_order;
+  GaitShape shape;
+  TgParams tg;
+  ModulationScales modulation;
+  double feedback_scale_rad = 0.3;
+  Eigen::MatrixXd feedback;  // (n + kNumModulations) × (obs_dim + kPhaseFeatures)
+  Eigen::VectorXd obs_mean, obs_std;
+  double kp_Nm_per_rad = 20, kd_Nm_s_per_rad = 0.5;
+  nlohmann::ordered_json provenance = nlohmann::ordered_json::object();
+
+  int num_outputs() const { return static_cast<int>(feedback.rows()); }
+  int num_inputs() const { return static_cast<int>(feedback.cols()); }
+};
+
+// Actor observation size: 4 + 2 + 3·n.
+inline int ActorObsDim(int num_joints) { return 6 + 3 * num_joints; }
+
+// Default parameters for a robot and gait: zero feedback, unit normalizer, hand-set TG.
+TgPolicyParams DefaultTgParams(const sim::RobotModel& model, Gait gait);
+
+nlohmann::ordered_json TgParamsToJson(const TgPolicyParams& p);
+// Throws std::runtime_error naming the field on a malformed file.
+TgPolicyParams TgParamsFromJson(const nlohmann::ordered_json& j);
+void SaveTgPolicy(const TgPolicyParams& p, const std::filesystem::path& file);
+TgPolicyParams LoadTgPolicy(const std::filesystem::path& file);
+
+// Per-episode state: the TG phase, the previous joint targets, and the last step's swing flags.
+struct TgState : episode::PolicyState {
+  double phase = 0;
+  double last_t_s = 0;
+  bool started = false;
+  Eigen::VectorXd prev_target;             // joint order
+  std::array<bool, 4> swing{};             // per foot (FL, FR, HL, HR): in TG swing
+  std::array<double, 4> swing_progress{};  // s ∈ [0, 1) within swing; 0 in stance
+  Eigen::VectorXd last_input;              // the raw (unnormalized) policy input of the last step
+};
+
+class TgPolicy : public episode::Policy {
+ public:
+  // Throws std::invalid_argument when the parameters do not fit the robot.
+  TgPolicy(TgPolicyParams params, const sim::RobotModel& model);
+  std::string name() const override { return "tg"; }
+  std::unique_ptr<episode::PolicyState> NewEpisode() const override;
+  void Act(episode::PolicyState& state, const sim::RobotState& observed,
+           const episode::CommandSample& command,
+           std::vector<sim::JointCommand>* out) const override;
+  const TgPolicyParams& params() const { return p_; }
+
+  // The TG alone (no feedback, no modulation) at global phase φ: joint offsets in joint order.
+  Eigen::VectorXd TgOffsets(double phase, const episode::CommandSample& command,
+                            const Eigen::Vector4d& modulation, std::array<bool, 4>* swing,
+                            std::array<double, 4>* progress) const;
+
+ private:
+  struct Leg {
+    int haa = -1, hfe = -1, kfe = -1;
+    double knee_sign = -1;  // sign of the default knee angle
+    bool left = true;
+  };
+  TgPolicyParams p_;
+  int n_ = 0;
+  int waist_ = -1;
+  std::array<Leg, 4> legs_;
+  Eigen::VectorXd default_q_;
+};
+
+// Registers backend "tg" (PolicySpec.file: the parameter file). Safe to call more than once.
+void RegisterTgBackend();
+
+}  // namespace solobench::train

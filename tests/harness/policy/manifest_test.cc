@@ -1,0 +1,207 @@
+#include "harness/policy/manifest.h"
+
+#include <gtest/gtest.h>
+
+namespace solobench::policy {
+namespace {
+
+using Json = nlohmann::ordered_json;
+const std::filesystem::path kRobots = std::filesystem::path(SOLOBENCH_SOURCE_DIR) / "robots";
+const std::filesystem::path kFile = "/policies/solo8_trot/policy.json";
+
+// legged_gym's solo8 setup.
+Json Solo8() {
+  return Json::parse(R"({
+    "robot": "solo8",
+    "gait": "trot",
+    "backend": "onnx",
+    "file": "policy.onnx",
+    "joint_order": ["FL_HFE", "FL_KFE", "FR_HFE", "FR_KFE", "HL_HFE", "HL_KFE", "HR_HFE", "HR_KFE"],
+    "observation": [
+      {"term": "base_lin_vel", "scale": 2.0},
+      {"term": "base_ang_vel", "scale": 0.25},
+      {"term": "projected_gravity", "scale": 1},
+      {"term": "commands", "scale": [2.0, 0.25]},
+      {"term": "dof_pos", "scale": 1.0},
+      {"term": "dof_vel", "scale": [0.05, 0.05, 0.05, 0.05, 0.05, 0.05, 0.05, 0.1]},
+      {"term": "actions", "scale": 1.0}
+    ],
+    "clip_observations": 100,
+    "action": "position_offset",
+    "action_scale": 0.5,
+    "clip_actions": 100,
+    "control_hz": 50,
+    "pd": {"kp_Nm_per_rad": 5, "kd_Nm_s_per_rad": 0.1}
+  })");
+}
+
+std::string ErrorOf(const Json& j) {
+  try {
+    ParsePolicyManifest(j.dump(), kFile);
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(PolicyManifest, ReadsLeggedGymSolo8AndRoundTrips) {
+  const PolicyManifest m = ParsePolicyManifest(Solo8().dump(), kFile);
+  EXPECT_EQ(m.robot, "solo8");
+  EXPECT_EQ(m.model_path, "/policies/solo8_trot/policy.onnx");
+  EXPECT_EQ(m.observation_width(), 3 + 3 + 3 + 2 + 8 + 8 + 8);
+  EXPECT_EQ(m.observation[3].term, ObsTerm::kCommands);
+  EXPECT_EQ(m.observation[3].scale, (std::vector<double>{2.0, 0.25}));
+  EXPECT_EQ(m.observation[5].scale.size(), 8u);
+  EXPECT_EQ(m.action, ActionMeaning::kPositionOffset);
+  EXPECT_EQ(m.kp_Nm_per_rad, 5);
+  EXPECT_EQ(m.kd_Nm_s_per_rad, 0.1);
+  EXPECT_TRUE(m.default_pose_rad.empty());
+  EXPECT_EQ(PolicyManifestToJson(m), Solo8());
+
+  Json j = Solo8();
+  j["default_pose_rad"] = {{"FL_HFE", 0.8}, {"FL_KFE", -1.4}, {"FR_HFE", 0.8}, {"FR_KFE", -1.4},
+                           {"HL_HFE", 0.8}, {"HL_KFE", -1.4}, {"HR_HFE", 0.8}, {"HR_KFE", -1.4}};
+  const PolicyManifest with_pose = ParsePolicyManifest(j.dump(), kFile);
+  EXPECT_EQ(PolicyManifestToJson(with_pose), j);
+  const sim::RobotModel robot = sim::LoadRobotModel(kRobots, "solo8");
+  EXPECT_EQ(ManifestDefaultPose(with_pose, robot)[1], -1.4);
+  EXPECT_EQ(ManifestDefaultPose(m, robot)[1], -1.6);  // robot.json's
+  CheckManifestAgainstRobot(m, robot);
+}
+
+TEST(PolicyManifest, UnknownKey) {
+  Json j = Solo8();
+  j["dropout"] = 0.1;
+  EXPECT_EQ(ErrorOf(j), kFile.string() +
+                            ": /dropout: expected one of the keys robot, gait, backend, file, "
+                            "joint_order, observation, clip_observations, action, action_scale, "
+                            "clip_actions, control_hz, pd, default_pose_rad, got unknown key "
+                            "\"dropout\"");
+}
+
+TEST(PolicyManifest, MissingKeys) {
+  Json j = Solo8();
+  j.erase("action_scale");
+  j.erase("pd");
+  EXPECT_EQ(ErrorOf(j), kFile.string() + ": /action_scale: expected number > 0, got missing key\n" +
+                            kFile.string() + ": /pd: expected an object, got missing key");
+}
+
+TEST(PolicyManifest, BadEnumsListTheAllowedValues) {
+  Json j = Solo8();
+  j["backend"] = "torchscript";
+  j["observation"][0]["term"] = "height_scan";
+  j["action"] = "velocity";
+  const std::string f = kFile.string();
+  EXPECT_EQ(ErrorOf(j),
+            f + ": /backend: expected one of \"onnx\", got string \"torchscript\"\n" + f +
+                ": /observation/0/term: expected one of \"base_lin_vel\", \"base_ang_vel\", "
+                "\"projected_gravity\", \"base_quat\", \"commands\", \"dof_pos\", \"dof_vel\", "
+                "\"actions\", \"previous_targets\", got string \"height_scan\"\n" +
+                f +
+                ": /action: expected one of \"position_offset\", \"torque\", got string "
+                "\"velocity\"");
+}
+
+TEST(PolicyManifest, TypesRangesAndScalesAllAtOnce) {
+  Json j = Solo8();
+  j["gait"] = 3;
+  j["clip_observations"] = 0;
+  j["observation"][3]["scale"] = 2.0;        // commands need both
+  j["observation"][4]["scale"] = {1, 1, 1};  // not 1 or 8
+  j["observation"][6]["offset"] = 1;
+  j["control_hz"] = "50";
+  j["pd"]["kd_Nm_s_per_rad"] = -0.1;
+  const std::string f = kFile.string();
+  EXPECT_EQ(ErrorOf(j),
+            f + ": /gait: expected a non-empty string, got 3\n" + f +
+                ": /observation/3/scale: expected an array of 2 numbers (forward speed, yaw "
+                "rate), got 2.0\n" +
+                f +
+                ": /observation/4/scale: expected a number or an array of 8 numbers, got an "
+                "array\n" +
+                f +
+                ": /observation/6/offset: expected one of the keys term, scale, got unknown "
+                "key \"offset\"\n" +
+                f + ": /clip_observations: expected number > 0, got 0\n" + f +
+                ": /control_hz: expected number > 0, got string \"50\"\n" + f +
+                ": /pd/kd_Nm_s_per_rad: expected number >= 0, got -0.1");
+}
+
+TEST(PolicyManifest, TorqueActionsTakeNoGainsAndNoTargets) {
+  Json j = Solo8();
+  j["action"] = "torque";
+  j["observation"].push_back({{"term", "previous_targets"}, {"scale", 1}});
+  const std::string f = kFile.string();
+  EXPECT_EQ(ErrorOf(j),
+            f +
+                ": /observation/7/term: expected a term other than \"previous_targets\" with "
+                "action \"torque\", got \"previous_targets\"\n" +
+                f +
+                ": /pd: expected no \"pd\" with action \"torque\" (kp = kd = 0), got an "
+                "object");
+  j["observation"].erase(7);
+  j.erase("pd");
+  EXPECT_EQ(ParsePolicyManifest(j.dump(), kFile).action, ActionMeaning::kTorque);
+}
+
+TEST(PolicyManifest, DefaultPoseJointsAndDuplicates) {
+  Json j = Solo8();
+  j["default_pose_rad"] = {{"FL_HFE", 0.8}, {"waist", 0}};
+  std::string text = j.dump();
+  text.replace(text.find("\"gait\""), 6, "\"robot\":\"x\",\"gait\"");
+  const std::string e = [&] {
+    try {
+      ParsePolicyManifest(text, kFile);
+    } catch (const std::exception& ex) {
+      return std::string(ex.what());
+    }
+    return std::string();
+  }();
+  const std::string f = kFile.string();
+  EXPECT_NE(e.find(f + ": /robot: expected a key given once, got a duplicate"), std::string::npos)
+      << e;
+  EXPECT_NE(e.find(f + ": /default_pose_rad/waist: expected a joint of joint_order (FL_HFE, "
+                       "FL_KFE, FR_HFE, FR_KFE, HL_HFE, HL_KFE, HR_HFE, HR_KFE), got \"waist\""),
+            std::string::npos)
+      << e;
+  EXPECT_NE(e.find(f + ": /default_pose_rad/FL_KFE: expected number, got missing key"),
+            std::string::npos)
+      << e;
+}
+
+TEST(PolicyManifest, RobotAndJointOrderMustMatchTheSimulatedRobot) {
+  const PolicyManifest m = ParsePolicyManifest(Solo8().dump(), kFile);
+  const sim::RobotModel solo9 = sim::LoadRobotModel(kRobots, "solo9");
+  try {
+    CheckManifestAgainstRobot(m, solo9);
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    const std::string f = kFile.string();
+    EXPECT_EQ(std::string(e.what()),
+              f + ": /robot: expected \"solo9\" (the simulated robot), got \"solo8\"\n" + f +
+                  ": /joint_order: expected solo9's joint order [FL_HFE, FL_KFE, FR_HFE, "
+                  "FR_KFE, waist, HL_HFE, HL_KFE, HR_HFE, HR_KFE], got [FL_HFE, FL_KFE, FR_HFE, "
+                  "FR_KFE, HL_HFE, HL_KFE, HR_HFE, HR_KFE]");
+  }
+}
+
+TEST(PolicyManifest, UnreadableAndUnparsableFiles) {
+  try {
+    LoadPolicyManifest("/nonexistent/policy.json");
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_STREQ(e.what(), "/nonexistent/policy.json: cannot read (no such file)");
+  }
+  try {
+    ParsePolicyManifest("{\"robot\": ", kFile);
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()).rfind(kFile.string() + ": expected JSON, got a parse error", 0),
+              0u)
+        << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace solobench::policy

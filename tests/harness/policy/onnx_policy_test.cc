@@ -1,0 +1,177 @@
+#include "harness/policy/onnx_policy.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "tests/harness/policy/onnx_builder.h"
+
+namespace solobench::policy {
+namespace {
+
+namespace fs = std::filesystem;
+using Json = nlohmann::ordered_json;
+using testing::OnnxBuilder;
+
+const fs::path kRobots = fs::path(SOLOBENCH_SOURCE_DIR) / "robots";
+const fs::path kFixtures = fs::path(SOLOBENCH_SOURCE_DIR) / "tests/harness/policy/fixtures";
+
+std::string ErrorOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+// A folder holding `model` as net.onnx and the fixture's solo9 manifest pointing at it,
+// edited by `edit`.
+fs::path WritePolicy(const std::string& name, OnnxBuilder& model,
+                     const std::function<void(Json&)>& edit = nullptr) {
+  const fs::path dir = fs::path(::testing::TempDir()) / "solobench_policy_tests" / name;
+  fs::create_directories(dir);
+  fs::copy_file(model.Write(name + ".onnx"), dir / "net.onnx",
+                fs::copy_options::overwrite_existing);
+  std::ifstream in(kFixtures / "policy.json");
+  Json j = Json::parse(in);
+  j["file"] = "net.onnx";
+  if (edit) edit(j);
+  std::ofstream(dir / "policy.json") << j.dump(2);
+  return dir / "policy.json";
+}
+
+// obs -> actions = W obs, W all zeros but W[j][k] = gain on chosen pairs.
+OnnxBuilder Linear(int in, int out, const std::vector<std::tuple<int, int, double>>& entries) {
+  std::vector<double> w(in * out, 0.0);
+  for (const auto& [j, k, v] : entries) w[j * in + k] = v;
+  OnnxBuilder m;
+  m.Input("obs", {1, in}).Output("actions").Init("W", {out, in}, w);
+  OnnxBuilder::AttrI(m.Node("Gemm", {"obs", "W"}, "actions", "fc"), "transB", 1);
+  return m;
+}
+
+TEST(OnnxPolicy, FixtureLoadsFromTheManifestOrTheNetwork) {
+  const PolicyFiles a = LoadPolicyFiles(kFixtures / "policy.json");
+  const PolicyFiles b = LoadPolicyFiles(kFixtures / "solo9_actor.onnx");
+  EXPECT_EQ(a.manifest.robot, "solo9");
+  EXPECT_EQ(a.model->input_width(), 33);
+  EXPECT_EQ(b.manifest.model_path, a.manifest.model_path);
+}
+
+TEST(OnnxPolicy, RegisteredBackendMakesPositionTargetsWithManifestGains) {
+  RegisterOnnxBackend();
+  const sim::RobotModel robot = sim::LoadRobotModel(kRobots, "solo9");
+  episode::PolicySpec spec;
+  spec.backend = "onnx";
+  spec.file = (kFixtures / "policy.json").string();
+  const auto policy = episode::MakePolicy(spec, robot);
+  EXPECT_EQ(policy->name(), "onnx");
+  const auto& onnx = dynamic_cast<const OnnxPolicy&>(*policy);
+  EXPECT_EQ(onnx.control_hz(), 50);
+
+  // the same network by hand: observation -> model -> q_default + 0.5 a
+  auto state = policy->NewEpisode();
+  auto ws = onnx.model().NewWorkspace();
+  sim::RobotState observed;
+  observed.q = Eigen::VectorXd::Zero(9);
+  observed.dq = Eigen::VectorXd::Constant(9, 0.3);
+  const episode::CommandSample command{0.6, -0.4};
+  Eigen::VectorXd q_default(9), previous_action = Eigen::VectorXd::Zero(9);
+  for (int j = 0; j < 9; ++j) q_default[j] = robot.joints[j].default_rad;
+  Eigen::VectorXd previous_targets = q_default;
+  std::vector<sim::JointCommand> out;
+  for (int step = 0; step < 3; ++step) {
+    Eigen::VectorXd obs(33), a(9);
+    onnx.observation().Build(observed, {command, &previous_action, &previous_targets}, obs.data());
+    EXPECT_EQ(obs.segment(24, 9), previous_targets);
+    onnx.model().Evaluate(ws, obs.data(), a.data());
+    policy->Act(*state, observed, command, &out);
+    ASSERT_EQ(out.size(), 9u);
+    for (int j = 0; j < 9; ++j) {
+      EXPECT_DOUBLE_EQ(out[j].q_target_rad, q_default[j] + 0.5 * a[j]);
+      EXPECT_EQ(out[j].kp_Nm_per_rad, 5);
+      EXPECT_EQ(out[j].kd_Nm_s_per_rad, 0.1);
+      EXPECT_EQ(out[j].tau_ff_Nm, 0);
+    }
+    previous_action = a;
+    previous_targets = q_default + 0.5 * a;
+  }
+}
+
+TEST(OnnxPolicy, TorqueActionsClipAndScale) {
+  // layout: commands 0-1, dof_pos 2-10, dof_vel 11-19, actions 20-28
+  auto model = Linear(29, 9, {{0, 2, 1000.0}, {3, 2, -2.0}, {1, 20, 1.0}});
+  const auto path = WritePolicy("torque", model, [](Json& j) {
+    j["action"] = "torque";
+    j["action_scale"] = 0.3;
+    j["clip_actions"] = 10;
+    j.erase("pd");
+    j["observation"] = Json::parse(R"([{"term": "commands", "scale": [2.0, 0.25]},
+        {"term": "dof_pos", "scale": 1}, {"term": "dof_vel", "scale": 0.05},
+        {"term": "actions", "scale": 1}])");
+  });
+  const sim::RobotModel robot = sim::LoadRobotModel(kRobots, "solo9");
+  episode::PolicySpec spec;
+  spec.file = path.string();
+  spec.kp_Nm_per_rad = 7;  // ignored for torques
+  const OnnxPolicy policy(spec, robot);
+  auto state = policy.NewEpisode();
+  sim::RobotState observed;
+  observed.q = Eigen::VectorXd::Zero(9);
+  for (int j = 0; j < 9; ++j) observed.q[j] = robot.joints[j].default_rad;
+  observed.q[0] += 0.1;
+  observed.dq = Eigen::VectorXd::Zero(9);
+  std::vector<sim::JointCommand> out;
+  policy.Act(*state, observed, {}, &out);
+  ASSERT_EQ(out.size(), 9u);
+  EXPECT_NEAR(out[0].tau_ff_Nm, 0.3 * 10, 1e-12);  // 1000 · 0.1 clipped to 10
+  EXPECT_NEAR(out[3].tau_ff_Nm, 0.3 * -0.2, 1e-12);
+  EXPECT_EQ(out[1].tau_ff_Nm, 0);
+  for (const auto& c : out) {
+    EXPECT_EQ(c.kp_Nm_per_rad, 0);
+    EXPECT_EQ(c.kd_Nm_s_per_rad, 0);
+  }
+  policy.Act(*state, observed, {}, &out);  // the previous (clipped) action is observed
+  EXPECT_NEAR(out[1].tau_ff_Nm, 0.3 * 10, 1e-12);
+}
+
+TEST(OnnxPolicy, SpecGainsOverrideTheManifest) {
+  const sim::RobotModel robot = sim::LoadRobotModel(kRobots, "solo9");
+  episode::PolicySpec spec;
+  spec.file = (kFixtures / "solo9_actor.onnx").string();
+  spec.kp_Nm_per_rad = 7;
+  const OnnxPolicy policy(spec, robot);
+  EXPECT_EQ(policy.kp_Nm_per_rad(), 7);
+  EXPECT_EQ(policy.kd_Nm_s_per_rad(), 0.1);
+}
+
+TEST(OnnxPolicy, WidthMismatchesAreLoadErrors) {
+  const sim::RobotModel robot = sim::LoadRobotModel(kRobots, "solo9");
+  episode::PolicySpec spec;
+  auto narrow = Linear(30, 9, {});
+  spec.file = WritePolicy("narrow", narrow).string();
+  const fs::path narrow_net = fs::path(spec.file).parent_path() / "net.onnx";
+  EXPECT_EQ(ErrorOf([&] { OnnxPolicy(spec, robot); }),
+            narrow_net.string() + ": input 'obs' has width 30, the observation has 33");
+
+  auto eight = Linear(33, 8, {});
+  spec.file = WritePolicy("eight", eight).string();
+  const fs::path eight_net = fs::path(spec.file).parent_path() / "net.onnx";
+  EXPECT_EQ(ErrorOf([&] { OnnxPolicy(spec, robot); }),
+            eight_net.string() + ": output 'actions' has 8 values, solo9 has 9 joints");
+
+  spec.file = (kFixtures / "policy.json").string();
+  const sim::RobotModel solo8 = sim::LoadRobotModel(kRobots, "solo8");
+  const std::string e = ErrorOf([&] { OnnxPolicy(spec, solo8); });
+  EXPECT_NE(e.find("/robot: expected \"solo8\" (the simulated robot), got \"solo9\""),
+            std::string::npos)
+      << e;
+
+  spec.params["temperature"] = 1;
+  EXPECT_EQ(ErrorOf([&] { OnnxPolicy(spec, robot); }),
+            "onnx: params: expected no keys, got {\"temperature\":1}");
+}
+
+}  // namespace
+}  // namespace solobench::policy

@@ -1,0 +1,102 @@
+#include "harness/train/tg_policy.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace solobench::train {
+namespace {
+
+const std::filesystem::path kRobots = std::filesystem::path(SOLOBENCH_SOURCE_DIR) / "robots";
+
+// Touchdown phase (swing → stance) of each foot over one TG cycle, in cycles, and stance share.
+void Pattern(const TgPolicy& p, std::array<double, 4>* touchdown, std::array<double, 4>* duty) {
+  const int steps = 1000;
+  std::array<bool, 4> prev{}, sw{};
+  std::array<int, 4> stance{};
+  p.TgOffsets(-1.0 / steps, {0.5, 0}, Eigen::Vector4d::Zero(), &prev, nullptr);
+  touchdown->fill(NAN);
+  for (int i = 0; i < steps; ++i) {
+    const double ph = static_cast<double>(i) / steps;
+    p.TgOffsets(ph, {0.5, 0}, Eigen::Vector4d::Zero(), &sw, nullptr);
+    for (int k = 0; k < 4; ++k) {
+      if (prev[k] && !sw[k]) (*touchdown)[k] = ph;
+      stance[k] += sw[k] ? 0 : 1;
+    }
+    prev = sw;
+  }
+  for (int k = 0; k < 4; ++k) (*duty)[k] = static_cast<double>(stance[k]) / steps;
+}
+
+TEST(TgPolicy, GaitsHaveTheDocumentedPhaseOffsets) {
+  const sim::RobotModel m = sim::LoadRobotModel(kRobots, "solo8");
+  struct Case {
+    Gait gait;
+    std::array<double, 4> touchdown;  // FL, FR, HL, HR
+    double duty;
+  };
+  for (const Case& c :
+       {Case{Gait::kTrot, {0, 0.5, 0.5, 0}, 0.5}, Case{Gait::kLeap, {0, 0, 0.5, 0.5}, 0.5},
+        Case{Gait::kCrawl, {0, 0.5, 0.75, 0.25}, 0.75}}) {
+    const TgPolicy p(DefaultTgParams(m, c.gait), m);
+    std::array<double, 4> td, duty;
+    Pattern(p, &td, &duty);
+    for (int k = 0; k < 4; ++k) {
+      EXPECT_NEAR(td[k], c.touchdown[k], 2e-3) << ToString(c.gait) << " foot " << k;
+      EXPECT_NEAR(duty[k], c.duty, 2e-3) << ToString(c.gait) << " foot " << k;
+    }
+  }
+}
+
+TEST(TgPolicy, SwingLiftsTheFootAndStanceSweepsItBack) {
+  const sim::RobotModel m = sim::LoadRobotModel(kRobots, "solo12");
+  const TgPolicy p(DefaultTgParams(m, Gait::kTrot), m);
+  std::array<bool, 4> sw;
+  // Phase 0.75: FL, HR in mid-swing (knee bent further from default), FR, HL mid-stance.
+  const Eigen::VectorXd off = p.TgOffsets(0.75, {0.5, 0}, Eigen::Vector4d::Zero(), &sw, nullptr);
+  EXPECT_TRUE(sw[0] && sw[3] && !sw[1] && !sw[2]);
+  for (const char* leg : {"FL", "HR"}) {
+    const int kfe = m.JointIndex(std::string(leg) + "_KFE");
+    EXPECT_GT(off[kfe] * m.joints[kfe].default_rad, 0.1) << leg;  // bends the same way, further
+  }
+  EXPECT_EQ(off[m.JointIndex("FL_HAA")], 0.0);
+}
+
+TEST(TgPolicy, FileRoundTripAndBackend) {
+  const sim::RobotModel m = sim::LoadRobotModel(kRobots, "solo9");
+  TgPolicyParams p = DefaultTgParams(m, Gait::kLeap);
+  ASSERT_EQ(p.num_inputs(), 33 + kPhaseFeatures);
+  ASSERT_EQ(p.num_outputs(), 9 + kNumModulations);
+  for (int r = 0; r < p.feedback.rows(); ++r)
+    for (int c = 0; c < p.feedback.cols(); ++c) p.feedback(r, c) = std::sin(1.0 + r * 37 + c) / 3;
+  p.obs_mean.setConstant(0.1 / 3);
+  p.obs_std.setConstant(2.0 / 3);
+  p.tg.waist_rad = 0.1234567890123;
+  p.provenance = {{"seed", 5}};
+  const auto file = std::filesystem::path(::testing::TempDir()) / "tg_round_trip.json";
+  SaveTgPolicy(p, file);
+  const TgPolicyParams q = LoadTgPolicy(file);
+  EXPECT_EQ(q.feedback, p.feedback);
+  EXPECT_EQ(q.obs_mean, p.obs_mean);
+  EXPECT_EQ(q.obs_std, p.obs_std);
+  EXPECT_EQ(q.tg.waist_rad, p.tg.waist_rad);
+  EXPECT_EQ(TgParamsToJson(q).dump(), TgParamsToJson(p).dump());
+
+  RegisterTgBackend();
+  episode::PolicySpec spec;
+  spec.backend = "tg";
+  spec.file = file.string();
+  const auto policy = episode::MakePolicy(spec, m);
+  EXPECT_EQ(policy->name(), "tg");
+  auto st = policy->NewEpisode();
+  sim::RobotState s;
+  s.q = s.dq = Eigen::VectorXd::Zero(9);
+  std::vector<sim::JointCommand> out;
+  policy->Act(*st, s, {0.5, 0.1}, &out);
+  ASSERT_EQ(out.size(), 9u);
+  for (const auto& c : out) EXPECT_TRUE(std::isfinite(c.q_target_rad));
+  EXPECT_THROW(TgPolicy(q, sim::LoadRobotModel(kRobots, "solo8")), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace solobench::train
