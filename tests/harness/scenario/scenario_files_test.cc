@@ -72,8 +72,9 @@ TEST(ScenarioFilesTest, PaperBaseHoldsTheSharedProtocol) {
   EXPECT_EQ(sim.decimation, 20);
   // the policy file is relative to base.json, wherever the extending file lives
   const episode::PolicySpec policy = PolicyFor(spec, "solo9", "trot");
+  EXPECT_EQ(policy.backend, "tg");  // the project's own trained policies
   EXPECT_EQ(policy.file,
-            (fs::path(SOLOBENCH_SOURCE_DIR) / "robots/solo9/policies/trot/policy.onnx").string());
+            (fs::path(SOLOBENCH_SOURCE_DIR) / "robots/solo9/policies/trot/policy.json").string());
 }
 
 TEST(ScenarioFilesTest, TurningIsFigureFive) {
