@@ -3,12 +3,15 @@
 #include <csignal>
 #include <fstream>
 #include <iostream>
+#include <map>
+#include <set>
 #include <thread>
 
 #include "harness/cli/cli.h"
 #include "harness/run/executor.h"
 #include "harness/run/expand.h"
 #include "harness/run/outputs.h"
+#include "render/episode_render.h"
 #include "reports/json_reporter.h"
 #include "reports/provenance.h"
 #include "reports/trajectory_csv.h"
@@ -48,7 +51,38 @@ struct RunCliOptions {
   std::string shard;
   std::string formats;
   int trajectories = 1;
+  int render = 0;
+  bool render_failed = false;
 };
+
+// Renders chosen episodes into DIR/renders/: an MP4 and a still at the middle (the end, for an
+// episode that did not survive: the moment it fell), named with the job hash so the HTML
+// report's failed-episode gallery finds them.
+void RenderChosen(const std::vector<run::EpisodeJob>& jobs,
+                  const std::vector<metrics::EpisodeRecord>& records,
+                  const run::RunResources& resources, const RunCliOptions& o,
+                  const std::filesystem::path& dir) {
+  std::map<std::string, const metrics::EpisodeRecord*> by_hash;
+  for (const auto& r : records) by_hash[r.job_hash] = &r;
+  const std::set<std::string> first = run::FirstJobsPerGroup(jobs, o.render);
+  int rendered = 0;
+  for (const auto& job : jobs) {
+    const auto it = by_hash.find(job.hash);
+    if (it == by_hash.end()) continue;  // not finished (interrupted)
+    const bool failed = it->second->status != "survived";
+    if (!first.count(job.hash) && !(o.render_failed && failed)) continue;
+    render::RenderRequest req;
+    req.out_dir = dir / "renders";
+    req.stem = job.robot + "-" + job.variant + "_" + job.gait + "_r" + std::to_string(job.repeat) +
+               "e" + std::to_string(job.episode) + "_" + job.hash.substr(0, 8);
+    req.mp4 = true;
+    req.stills_s = {failed ? it->second->end_time_s : 0.5 * job.spec.duration_s};
+    render::RenderEpisodes({render::SubjectFor(job, resources)}, req);
+    ++rendered;
+  }
+  if (rendered)
+    std::cerr << "rendered " << rendered << " episodes into " << (dir / "renders").string() << "\n";
+}
 
 int Run(const RunCliOptions& o, const GlobalOptions& global, const std::vector<std::string>& argv) {
   scenario::LoadOptions load;
@@ -116,6 +150,7 @@ int Run(const RunCliOptions& o, const GlobalOptions& global, const std::vector<s
   for (auto& r : store.Records())
     if (mine.count(r.job_hash)) records.push_back(std::move(r));
   WriteTrajectoryIndex(records, ro.trajectory_dir);
+  if (o.render > 0 || o.render_failed) RenderChosen(jobs, records, resources, o, dir);
   run::OutputRequest req;
   req.dir = dir;
   req.formats = formats;
@@ -143,6 +178,11 @@ void AddRunCommand(CLI::App& app, const GlobalOptions& global, int& exit_code) {
   cmd->add_flag("--resume", o->resume, "continue the run in --out, skipping stored episodes");
   cmd->add_option("--shard", o->shard, "run only shard i of N (i/N), for job arrays");
   cmd->add_option("--format", o->formats, "report formats, comma-separated: md,csv,json,tex,junit");
+  cmd->add_option("--render", o->render,
+                  "render the first N episodes of each group into DIR/renders/ (MP4 + still)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_flag("--render-failed", o->render_failed,
+                "render every episode that did not survive (still at the moment it ended)");
   cmd->add_option("--trajectories", o->trajectories,
                   "episodes per group whose series go to DIR/trajectories/ (plots, renders)")
       ->capture_default_str()

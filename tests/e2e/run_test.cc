@@ -180,3 +180,24 @@ TEST(RunE2E, BadScenarioFailsWithEveryProblemAndExit2) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(RunE2E, RendersTheFirstEpisodeOfEachGroup) {
+  const auto dir = Fresh("render");
+  ASSERT_EQ(RunCli({"run", kScenario, "--out", dir.string(), "--episodes", "1", "--set",
+                    "robots=[{\"robot\": \"solo8\"}]", "--set", "repeats=1", "--render", "1"},
+                   dir / "log"),
+            0)
+      << ReadAll(dir / "log");
+  size_t mp4 = 0, png = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir / "renders")) {
+    mp4 += e.path().extension() == ".mp4";
+    png += e.path().extension() == ".png";
+  }
+  EXPECT_EQ(mp4, 2u);  // one group per terrain
+  EXPECT_EQ(png, 2u);
+  EXPECT_NE(ReadAll(dir / "log").find("rendered 2 episodes"), std::string::npos);
+}
+
+}  // namespace
