@@ -11,6 +11,7 @@
 #include "harness/policy/onnx_model.h"
 #include "harness/sim/simulation.h"
 #include "metrics/statistics.h"
+#include "render/episode_render.h"
 #include "reports/text_table.h"
 
 namespace solobench::cli {
@@ -27,6 +28,7 @@ struct BenchOptions {
   int memory_worlds = 16;
   bool markdown = false;
   bool episodes = false;
+  bool render = false;
   int episode_count = 4;
 };
 
@@ -78,12 +80,20 @@ void AddBenchCommand(CLI::App& app, const GlobalOptions& global, int& exit_code)
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   cmd->add_flag("--markdown", o->markdown, "print a Markdown table");
+  cmd->add_flag("--render", o->render,
+                "rendering instead: solo9 on uneven ground, 640x480, 450 frames, draw and MP4");
   cmd->add_flag("--episodes", o->episodes,
                 "episode throughput of the full harness (solo9, 15 s) with -j1 and -j2 instead");
   cmd->add_option("--episode-count", o->episode_count, "episodes per worker count")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   cmd->callback([&global, &exit_code, o] {
+    if (o->render) {
+      render::RenderBenchmark(global.robots_dir, std::filesystem::temp_directory_path(), std::cout,
+                              450);
+      exit_code = 0;
+      return;
+    }
     if (o->episodes) {
       RunEpisodeBench(global.robots_dir, o->terrains, o->episode_count, o->markdown);
       exit_code = 0;

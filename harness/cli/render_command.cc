@@ -24,10 +24,11 @@ struct RenderCliOptions {
   bool side_by_side = false;
   std::string stills;
   bool mp4 = false, gif = false, paths = false;
-  double fps = 30;
-  std::string size = "640x480";
-  std::string camera = "follow";
-  std::string terrain_shading = "height";
+  // empty / 0: the scenario's `render` section decides
+  double fps = 0;
+  std::string size;
+  std::string camera;
+  std::string terrain_shading;
   std::string out;
 };
 
@@ -96,20 +97,25 @@ int Render(const RenderCliOptions& o, const GlobalOptions& global) {
   }
 
   render::RenderRequest req;
+  const scenario::RenderSection& look = loaded.spec.render;
+  const std::string size_text =
+      o.size.empty() ? std::to_string(look.width) + "x" + std::to_string(look.height) : o.size;
+  const std::string terrain_shading =
+      o.terrain_shading.empty() ? look.terrain_shading : o.terrain_shading;
   int w = 0, h = 0;
   char x = 0;
-  std::istringstream size(o.size);
+  std::istringstream size(size_text);
   if (!(size >> w >> x >> h) || x != 'x' || w <= 0 || h <= 0)
-    throw std::invalid_argument("--size: expected WIDTHxHEIGHT such as 640x480, got " + o.size);
+    throw std::invalid_argument("--size: expected WIDTHxHEIGHT such as 640x480, got " + size_text);
   req.raster.width = w;
   req.raster.height = h;
-  if (o.terrain_shading != "height" && o.terrain_shading != "checker")
+  if (terrain_shading != "height" && terrain_shading != "checker")
     throw std::invalid_argument("--terrain-shading: expected height or checker, got " +
-                                o.terrain_shading);
-  req.raster.terrain_shading = o.terrain_shading == "checker" ? render::TerrainShading::kChecker
-                                                              : render::TerrainShading::kHeight;
-  req.camera.mode = render::ParseCameraMode(o.camera);
-  req.fps = o.fps;
+                                terrain_shading);
+  req.raster.terrain_shading = terrain_shading == "checker" ? render::TerrainShading::kChecker
+                                                            : render::TerrainShading::kHeight;
+  req.camera.mode = render::ParseCameraMode(o.camera.empty() ? look.camera : o.camera);
+  req.fps = o.fps > 0 ? o.fps : look.fps;
   req.mp4 = o.mp4;
   req.gif = o.gif;
   req.paths = o.paths;
@@ -181,10 +187,13 @@ void AddRenderCommand(CLI::App& app, const GlobalOptions& global, int& exit_code
   cmd->add_flag("--mp4", o->mp4, "write an MP4 (the default when nothing else is asked)");
   cmd->add_flag("--gif", o->gif, "write a GIF");
   cmd->add_flag("--paths", o->paths, "write a top-down picture of the base paths and circles");
-  cmd->add_option("--fps", o->fps, "video frame rate")->check(CLI::PositiveNumber);
-  cmd->add_option("--size", o->size, "size of one picture, WIDTHxHEIGHT (default 640x480)");
-  cmd->add_option("--camera", o->camera, "follow, fixed or top (default follow)");
-  cmd->add_option("--terrain-shading", o->terrain_shading, "height or checker (default height)");
+  cmd->add_option("--fps", o->fps, "video frame rate (default: the scenario's render.fps)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--size", o->size,
+                  "size of one picture, WIDTHxHEIGHT (default: the scenario's render section)");
+  cmd->add_option("--camera", o->camera, "follow, fixed or top (default: the scenario's)");
+  cmd->add_option("--terrain-shading", o->terrain_shading,
+                  "height or checker (default: the scenario's)");
   cmd->add_option("-o,--out", o->out, "output folder (default: renders/<scenario name>)");
   cmd->callback([o, &global, &exit_code] { exit_code = Render(*o, global); });
 }

@@ -61,6 +61,7 @@ struct RunCliOptions {
 void RenderChosen(const std::vector<run::EpisodeJob>& jobs,
                   const std::vector<metrics::EpisodeRecord>& records,
                   const run::RunResources& resources, const RunCliOptions& o,
+                  const std::map<std::string, scenario::RenderSection>& looks,
                   const std::filesystem::path& dir) {
   std::map<std::string, const metrics::EpisodeRecord*> by_hash;
   for (const auto& r : records) by_hash[r.job_hash] = &r;
@@ -72,6 +73,14 @@ void RenderChosen(const std::vector<run::EpisodeJob>& jobs,
     const bool failed = it->second->status != "survived";
     if (!first.count(job.hash) && !(o.render_failed && failed)) continue;
     render::RenderRequest req;
+    const scenario::RenderSection& look = looks.at(job.scenario);
+    req.raster.width = look.width;
+    req.raster.height = look.height;
+    req.raster.terrain_shading = look.terrain_shading == "checker"
+                                     ? render::TerrainShading::kChecker
+                                     : render::TerrainShading::kHeight;
+    req.camera.mode = render::ParseCameraMode(look.camera);
+    req.fps = look.fps;
     req.out_dir = dir / "renders";
     req.stem = job.robot + "-" + job.variant + "_" + job.gait + "_r" + std::to_string(job.repeat) +
                "e" + std::to_string(job.episode) + "_" + job.hash.substr(0, 8);
@@ -97,11 +106,13 @@ int Run(const RunCliOptions& o, const GlobalOptions& global, const std::vector<s
   reports::RunContext context = reports::CollectProvenance(SOLOBENCH_SOURCE_DIR, argv);
   std::vector<std::string> formats;
   std::vector<std::string> group_by;
+  std::map<std::string, scenario::RenderSection> looks;  // per scenario name
   for (const auto& file : o.files) {
     const scenario::LoadedScenario loaded = scenario::LoadScenario(file, load);
     const auto conditions = scenario::ExpandSweep(loaded);
     auto more = run::ExpandJobs(loaded, conditions, jobs.size(), expand);
     context.scenarios.push_back({loaded.spec.name, run::ScenarioHash(loaded.spec)});
+    looks[loaded.spec.name] = loaded.spec.render;
     context.seeds.push_back(loaded.spec.seed);
     for (const auto f : loaded.spec.outputs.formats)
       formats.push_back(scenario::OutputFormatNames()[static_cast<size_t>(f)]);
@@ -150,7 +161,7 @@ int Run(const RunCliOptions& o, const GlobalOptions& global, const std::vector<s
   for (auto& r : store.Records())
     if (mine.count(r.job_hash)) records.push_back(std::move(r));
   WriteTrajectoryIndex(records, ro.trajectory_dir);
-  if (o.render > 0 || o.render_failed) RenderChosen(jobs, records, resources, o, dir);
+  if (o.render > 0 || o.render_failed) RenderChosen(jobs, records, resources, o, looks, dir);
   run::OutputRequest req;
   req.dir = dir;
   req.formats = formats;

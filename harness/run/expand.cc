@@ -33,6 +33,7 @@ std::string ScenarioHash(const scenario::ScenarioSpec& spec) {
   deciding.episodes = 1;
   deciding.repeats = 1;
   deciding.outputs = scenario::OutputSpec{};
+  deciding.render = scenario::RenderSection{};
   deciding.sweep.reset();
   // each job names its robot, variant, gait and policy itself: adding a robot or a gait to a
   // scenario keeps the hashes of the jobs already run

@@ -160,6 +160,15 @@ void Visit(OutputSpec& s, V& v) {
 }
 
 template <class V>
+void Visit(RenderSection& s, V& v) {
+  v("camera", s.camera);
+  v("width", s.width);
+  v("height", s.height);
+  v("fps", s.fps);
+  v("terrain_shading", s.terrain_shading);
+}
+
+template <class V>
 void Visit(GridAxis& s, V& v) {
   v.Paths("path", s.paths);
   v("values", s.values);
@@ -210,6 +219,7 @@ void Visit(ScenarioSpec& s, V& v) {
   v("seed", s.seed);
   v("metrics", s.metrics);
   v("outputs", s.outputs);
+  v("render", s.render);
   v("sweep", s.sweep);
 }
 

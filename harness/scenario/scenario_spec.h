@@ -92,6 +92,16 @@ struct SweepSpec {
   std::optional<RandomSweep> random;
 };
 
+// How `solobench render` and `run --render` draw this scenario's episodes; options given on
+// the command line override these.
+struct RenderSection {
+  std::string camera = "follow";  // follow, fixed, top
+  int width = 640;                // pixels of one picture
+  int height = 480;
+  double fps = 30;                         // video frame rate
+  std::string terrain_shading = "height";  // height, checker
+};
+
 struct ScenarioSpec {
   std::string name;                           // identifies results; [A-Za-z0-9_.-]
   std::string description;                    // what it reproduces and which choices it makes
@@ -114,6 +124,7 @@ struct ScenarioSpec {
   uint64_t seed = 0;                 // episode seeds derive from it and the job index
   metrics::MetricOptions metrics;
   OutputSpec outputs;
+  RenderSection render;
   std::optional<SweepSpec> sweep;  // absent: a single condition
 };
 

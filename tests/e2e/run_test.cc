@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <thread>
@@ -186,7 +187,8 @@ namespace {
 TEST(RunE2E, RendersTheFirstEpisodeOfEachGroup) {
   const auto dir = Fresh("render");
   ASSERT_EQ(RunCli({"run", kScenario, "--out", dir.string(), "--episodes", "1", "--set",
-                    "robots=[{\"robot\": \"solo8\"}]", "--set", "repeats=1", "--render", "1"},
+                    "robots=[{\"robot\": \"solo8\"}]", "--set", "repeats=1", "--set",
+                    "render.width=320", "--set", "render.height=240", "--render", "1"},
                    dir / "log"),
             0)
       << ReadAll(dir / "log");
@@ -194,6 +196,12 @@ TEST(RunE2E, RendersTheFirstEpisodeOfEachGroup) {
   for (const auto& e : std::filesystem::directory_iterator(dir / "renders")) {
     mp4 += e.path().extension() == ".mp4";
     png += e.path().extension() == ".png";
+    if (e.path().extension() != ".mp4") continue;
+    // the scenario's render section sets the picture size
+    const std::string probe = "ffprobe -v error -show_entries stream=width,height -of csv=p=0 '" +
+                              e.path().string() + "' > '" + (dir / "probe").string() + "'";
+    ASSERT_EQ(std::system(probe.c_str()), 0);
+    EXPECT_EQ(ReadAll(dir / "probe"), "320,240\n");
   }
   EXPECT_EQ(mp4, 2u);  // one group per terrain
   EXPECT_EQ(png, 2u);

@@ -140,6 +140,7 @@ ScenarioSpec Sample() {
   s.seed = 42;
   s.metrics = {2.0, 0.05};
   s.outputs = {{OutputFormat::kLatex, OutputFormat::kJunit}, {GroupKey::kGait}};
+  s.render = {"top", 320, 240, 25, "checker"};
   SweepSpec sweep;
   sweep.grid = std::vector<GridAxis>{{{"/terrain/kind"}, {"flat", "steps"}, "terrain"}};
   sweep.random = RandomSweep{3,
@@ -257,7 +258,7 @@ TEST(ScenarioJsonTest, FromJsonIsStrict) {
             "/extends: expected one of the keys name, description, robots, gaits, policy, "
             "policies, terrain, commands, disturbances, randomization, termination, duration_s, "
             "physics_hz, control_hz, spawn_clearance_m, solver_iterations, episodes, repeats, "
-            "seed, metrics, outputs, sweep, got unknown key \"extends\"");
+            "seed, metrics, outputs, render, sweep, got unknown key \"extends\"");
 }
 
 TEST(ScenarioJsonTest, Pointers) {
