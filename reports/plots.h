@@ -23,6 +23,7 @@
 
 #include "metrics/record.h"
 #include "reports/aggregate.h"
+#include "reports/process.h"
 #include "reports/trajectory_csv.h"
 
 namespace solobench::reports {
@@ -124,15 +125,5 @@ std::string PlotFileName(const std::string& text);
 
 // True when `gnuplot --version` runs and exits 0.
 bool GnuplotAvailable(const std::string& gnuplot = "gnuplot");
-
-struct ProcessResult {
-  int exit_status = -1;  // the exit code; 128 + signal when killed; -1 when it did not start
-  std::string out;       // standard output
-  std::string err;       // standard error
-};
-// Runs argv[0] (searched on PATH) with the arguments in `cwd` (empty: the current folder),
-// standard input from /dev/null, and waits for it. Shared with the tests, which start Chromium.
-ProcessResult RunProcess(const std::vector<std::string>& argv,
-                         const std::filesystem::path& cwd = {});
 
 }  // namespace solobench::reports
