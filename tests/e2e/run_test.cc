@@ -11,26 +11,14 @@
 #include <thread>
 
 #include "harness/run/result_store.h"
+#include "tests/temp_dir.h"
 
 namespace {
-
-// Removes this binary's temporary folder when the tests end.
-class TempCleanup : public ::testing::Environment {
- public:
-  void TearDown() override {
-    std::error_code ec;
-    std::filesystem::remove_all(
-        std::filesystem::temp_directory_path() / ("solobench_e2e_" + std::to_string(::getpid())),
-        ec);
-  }
-};
-const auto* const kTempCleanup = ::testing::AddGlobalTestEnvironment(new TempCleanup);
 
 const std::string kScenario = std::string(SOLOBENCH_SOURCE_DIR) + "/tests/e2e/data/small_run.json";
 
 std::filesystem::path Fresh(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("solobench_e2e_" + std::to_string(::getpid())) / name;
+  const auto dir = solobench::testing::ProcessTempDir("solobench_e2e_") / name;
   std::filesystem::remove_all(dir);
   return dir;
 }

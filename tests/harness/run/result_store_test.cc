@@ -6,26 +6,13 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include "tests/temp_dir.h"
 
 namespace solobench::run {
 namespace {
 
-// Removes this binary's temporary folder when the tests end.
-class TempCleanup : public ::testing::Environment {
- public:
-  void TearDown() override {
-    std::error_code ec;
-    std::filesystem::remove_all(
-        std::filesystem::temp_directory_path() / ("solobench_store_" + std::to_string(::getpid())),
-        ec);
-  }
-};
-const auto* const kTempCleanup = ::testing::AddGlobalTestEnvironment(new TempCleanup);
-
 std::filesystem::path TempDb(const std::string& name) {
-  const auto dir =
-      std::filesystem::temp_directory_path() / ("solobench_store_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
+  const auto dir = solobench::testing::ProcessTempDir("solobench_store_");
   const auto p = dir / name;
   std::filesystem::remove(p);
   return p;

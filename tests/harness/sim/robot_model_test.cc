@@ -6,21 +6,10 @@
 #include <cmath>
 
 #include <fstream>
+#include "tests/temp_dir.h"
 
 namespace solobench::sim {
 namespace {
-
-// Removes this binary's temporary folder when the tests end.
-class TempCleanup : public ::testing::Environment {
- public:
-  void TearDown() override {
-    std::error_code ec;
-    std::filesystem::remove_all(std::filesystem::temp_directory_path() /
-                                    ("solobench_bad_urdf_" + std::to_string(::getpid())),
-                                ec);
-  }
-};
-const auto* const kTempCleanup = ::testing::AddGlobalTestEnvironment(new TempCleanup);
 
 const std::filesystem::path kRobots = std::filesystem::path(SOLOBENCH_SOURCE_DIR) / "robots";
 
@@ -125,9 +114,7 @@ INSTANTIATE_TEST_SUITE_P(Robots, DefaultPoseFk,
 class BadUrdf : public ::testing::Test {
  protected:
   std::string Error(const std::string& urdf_text) {
-    const auto dir = std::filesystem::temp_directory_path() /
-                     ("solobench_bad_urdf_" + std::to_string(::getpid()));
-    std::filesystem::create_directories(dir);
+    const auto dir = solobench::testing::ProcessTempDir("solobench_bad_urdf_");
     path_ = dir / (std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) +
                    ".urdf");
     std::ofstream(path_) << urdf_text;
@@ -206,7 +193,7 @@ TEST_F(BadUrdf, DisconnectedTree) {
 }
 
 TEST_F(BadUrdf, JointOrderNamesMissingJoint) {
-  const auto dir = std::filesystem::temp_directory_path();
+  const auto dir = solobench::testing::ProcessTempDir("solobench_bad_urdf_");
   path_ = dir / "solobench_missing_joint.urdf";
   std::ofstream(path_) << Robot(std::string("<link name='base'>") + kInertial + "</link>");
   robots::RobotSpec spec;
