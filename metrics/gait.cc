@@ -137,6 +137,16 @@ GaitType GaitTypeFromCode(double code) {
   return static_cast<GaitType>(static_cast<int>(std::round(code)));
 }
 
+GaitType ExpectedGaitType(const std::string& name) {
+  if (name == "trot") return GaitType::kTrot;
+  if (name == "leap" || name == "bound") return GaitType::kBound;
+  if (name == "crawl" || name == "walk") return GaitType::kWalk;
+  if (name == "pace") return GaitType::kPace;
+  if (name == "pronk") return GaitType::kPronk;
+  if (name == "stand") return GaitType::kStand;
+  return GaitType::kUnknown;
+}
+
 GaitType ClassifyGait(const FootArray& duty_factor, const FootArray& phase_offset_cycle,
                       const GaitOptions& options) {
   const double tol = options.phase_tolerance_cycle;

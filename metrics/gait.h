@@ -17,6 +17,7 @@
 #include <array>
 #include <limits>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "metrics/trajectory.h"
@@ -35,6 +36,10 @@ enum class GaitType {
 const char* ToString(
     GaitType type);  // "unknown", "stand", "trot", "bound", "pace", "walk", "pronk"
 GaitType GaitTypeFromCode(double code);  // kUnknown for NaN and for codes out of range
+// The label a policy's gait should show: "trot" → trot, "leap" and "bound" → bound, "crawl" and
+// "walk" → walk, "pace", "pronk", "stand" → themselves; anything else (e.g. "none") kUnknown,
+// meaning no expectation.
+GaitType ExpectedGaitType(const std::string& gait_name);
 
 inline constexpr int kNumFeet = 4;
 // The order of every per-foot array below; feet are found in Trajectory::foot_names by these.

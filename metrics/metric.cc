@@ -1,6 +1,7 @@
 #include "metrics/metric.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "metrics/energy.h"
@@ -54,6 +55,10 @@ const std::vector<MetricInfo>& MetricCatalog() {
        "mean |actual − commanded| forward speed over the window"},
       {"forward_speed_rmse_m_s", "m/s", kLower,
        "RMS of actual − commanded forward speed over the window"},
+      {"yaw_rate_error_rad_s", "rad/s", kLower,
+       "|mean actual − mean commanded| yaw rate over the window"},
+      {"forward_speed_error_m_s", "m/s", kLower,
+       "|mean actual − mean commanded| forward speed over the window"},
       // turning
       {"turning_radius_m", "m", kNeither,
        "radius of the circle fitted to the base xy path over the window; inf if straight"},
@@ -78,6 +83,9 @@ const std::vector<MetricInfo>& MetricCatalog() {
       // gait
       {"gait_code", "", kNeither,
        "contact pattern: 0 unknown, 1 stand, 2 trot, 3 bound, 4 pace, 5 walk, 6 pronk"},
+      {"gait_match", "", kHigher,
+       "1 if the contact pattern is the policy's gait (trot, leap = bound, crawl = walk), else "
+       "0 (mean: fraction recognised)"},
       {"gait_period_s", "s", kNeither, "touchdown-to-touchdown time of a foot over the window"},
       {"duty_factor_fl", "", kNeither, "fraction of the cycle the FL foot is in contact"},
       {"duty_factor_fr", "", kNeither, "fraction of the cycle the FR foot is in contact"},
@@ -114,6 +122,10 @@ std::map<std::string, double> ComputeMetrics(const Trajectory& trajectory,
   m["forward_speed_mean_m_s"] = tracking.forward_speed_m_s.actual_mean;
   m["forward_speed_mae_m_s"] = tracking.forward_speed_m_s.mae;
   m["forward_speed_rmse_m_s"] = tracking.forward_speed_m_s.rmse;
+  m["yaw_rate_error_rad_s"] =
+      std::abs(tracking.yaw_rate_rad_s.actual_mean - tracking.yaw_rate_rad_s.commanded_mean);
+  m["forward_speed_error_m_s"] =
+      std::abs(tracking.forward_speed_m_s.actual_mean - tracking.forward_speed_m_s.commanded_mean);
 
   const TurningMetrics turning = ComputeTurning(trajectory, start);
   m["turning_radius_m"] = turning.radius_m;
@@ -137,6 +149,10 @@ std::map<std::string, double> ComputeMetrics(const Trajectory& trajectory,
 
   const GaitPattern gait = AnalyzeGait(trajectory, start);
   m["gait_code"] = gait.analyzed ? static_cast<double>(gait.type) : kNaN();
+  const GaitType expected = ExpectedGaitType(options.expected_gait);
+  m["gait_match"] = (gait.analyzed && expected != GaitType::kUnknown)
+                        ? static_cast<double>(gait.type == expected)
+                        : kNaN();
   m["gait_period_s"] = gait.period_s;
   m["duty_factor_fl"] = gait.duty_factor[0];
   m["duty_factor_fr"] = gait.duty_factor[1];

@@ -25,6 +25,10 @@ struct MetricInfo {
 struct MetricOptions {
   double steady_start_s = 5.0;     // steady window: [steady_start_s, end]
   double contact_speed_m_s = 0.0;  // (reserved) foot slip counts feet in contact only
+  // The gait the policy was made for ("trot", "leap", "crawl", or a metric label such as
+  // "bound"); gait_match says whether the contact pattern shows it. Empty or "none": no
+  // expectation, gait_match is NaN.
+  std::string expected_gait;
 };
 
 // Every metric solobench computes, in report order. The families and their plot data live in

@@ -106,6 +106,7 @@ std::vector<EpisodeJob> ExpandJobs(const scenario::LoadedScenario& loaded,
               j.spec.policy = policy;
               j.spec.duration_s = spec.duration_s;
               j.spec.metrics = spec.metrics;
+              j.spec.metrics.expected_gait = gait;
               FinalizeJob(j);
               jobs.push_back(std::move(j));
             }

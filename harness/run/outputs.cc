@@ -18,9 +18,10 @@ namespace {
 
 // Columns that make a readable table; the CSV and JSON files carry every metric.
 const std::vector<std::string> kTableMetrics = {
-    "yaw_rate_mean_rad_s",   "yaw_rate_mae_rad_s", "forward_speed_mean_m_s",
-    "forward_speed_mae_m_s", "turning_radius_m",   "base_roll_rms_rad",
-    "foot_slip_m_s",         "cost_of_transport",  "waist_angle_rms_rad"};
+    "yaw_rate_mean_rad_s",    "yaw_rate_error_rad_s",    "yaw_rate_mae_rad_s",
+    "forward_speed_mean_m_s", "forward_speed_error_m_s", "forward_speed_mae_m_s",
+    "turning_radius_m",       "base_roll_rms_rad",       "foot_slip_m_s",
+    "cost_of_transport",      "waist_angle_rms_rad",     "gait_match"};
 
 std::vector<metrics::MetricInfo> Infos(const std::vector<std::string>& names) {
   std::vector<metrics::MetricInfo> out;

@@ -7,40 +7,58 @@ namespace solobench::train {
 
 nlohmann::ordered_json RewardConfigToJson(const RewardConfig& c) {
   return {{"tracking_sigma", c.tracking_sigma},
+          {"tracking_filter_s", c.tracking_filter_s},
           {"w_vx", c.w_vx},
           {"w_yaw", c.w_yaw},
           {"w_slip", c.w_slip},
           {"w_clearance", c.w_clearance},
           {"clearance_target_m", c.clearance_target_m},
           {"w_action_rate", c.w_action_rate},
+          {"w_gait", c.w_gait},
           {"alive", c.alive}};
 }
 
 RewardConfig RewardConfigFromJson(const nlohmann::ordered_json& j) {
   RewardConfig c;
   c.tracking_sigma = j.value("tracking_sigma", c.tracking_sigma);
+  c.tracking_filter_s = j.value("tracking_filter_s", c.tracking_filter_s);
   c.w_vx = j.value("w_vx", c.w_vx);
   c.w_yaw = j.value("w_yaw", c.w_yaw);
   c.w_slip = j.value("w_slip", c.w_slip);
   c.w_clearance = j.value("w_clearance", c.w_clearance);
   c.clearance_target_m = j.value("clearance_target_m", c.clearance_target_m);
   c.w_action_rate = j.value("w_action_rate", c.w_action_rate);
+  c.w_gait = j.value("w_gait", c.w_gait);
   c.alive = j.value("alive", c.alive);
   return c;
 }
 
+TrackedSpeeds InstantSpeeds(const sim::RobotState& s) { return {s.v_WB_R.x(), s.w_WB_W.z()}; }
+
+TrackedSpeeds FilterSpeeds(const RewardConfig& c, const TrackedSpeeds& filtered,
+                           const TrackedSpeeds& now, double dt_s) {
+  if (!(c.tracking_filter_s > 0)) return now;
+  const double a = dt_s / (c.tracking_filter_s + dt_s);
+  return {filtered.vx_m_s + a * (now.vx_m_s - filtered.vx_m_s),
+          filtered.yaw_rate_rad_s + a * (now.yaw_rate_rad_s - filtered.yaw_rate_rad_s)};
+}
+
 RewardTerms StepReward(const RewardConfig& c, const sim::RobotState& s,
-                       const episode::CommandSample& cmd, const Eigen::VectorXd& target,
-                       const Eigen::VectorXd& prev_target, const std::array<bool, 4>& swing,
-                       const std::array<double, 4>& progress, double foot_radius_m) {
+                       const episode::CommandSample& cmd, const TrackedSpeeds& tracked,
+                       const Eigen::VectorXd& target, const Eigen::VectorXd& prev_target,
+                       const std::array<bool, 4>& swing, const std::array<double, 4>& progress,
+                       double foot_radius_m) {
   RewardTerms r;
-  const double ev = cmd.vx_m_s - s.v_WB_R.x();
-  const double ew = cmd.yaw_rate_rad_s - s.w_WB_W.z();
+  const double ev = cmd.vx_m_s - tracked.vx_m_s;
+  const double ew = cmd.yaw_rate_rad_s - tracked.yaw_rate_rad_s;
   r.vx = c.w_vx * std::exp(-ev * ev / c.tracking_sigma);
   r.yaw = c.w_yaw * std::exp(-ew * ew / c.tracking_sigma);
   const size_t feet = std::min<size_t>(4, s.p_WF.size());
   double slip = 0, clear = 0;
+  int agree = 0;
   for (size_t k = 0; k < feet; ++k) {
+    const bool contact = k < s.foot_contact.size() && s.foot_contact[k];
+    if (contact == !swing[k]) ++agree;
     if (k < s.foot_contact.size() && s.foot_contact[k] && k < s.v_WF_W.size())
       slip += s.v_WF_W[k].head<2>().squaredNorm();
     if (swing[k] && progress[k] > 0.25 && progress[k] < 0.75 && c.clearance_target_m > 0) {
@@ -51,6 +69,7 @@ RewardTerms StepReward(const RewardConfig& c, const sim::RobotState& s,
   r.slip = c.w_slip * slip;
   r.clearance = c.w_clearance * clear;
   r.action_rate = c.w_action_rate * (target - prev_target).squaredNorm();
+  r.gait = c.w_gait * agree / 4.0;
   r.alive = c.alive;
   return r;
 }

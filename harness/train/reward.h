@@ -1,12 +1,20 @@
 // Training reward for locomotion, per control step (legged_gym style, summed over an episode):
 //
-//   r = w_vx  · exp(−(vx_cmd − vx)² / σ)          forward speed in the base frame
-//     + w_yaw · exp(−(ωz_cmd − ωz)² / σ)           yaw rate about world z
+//   r = w_vx  · exp(−(vx_cmd − v̄x)² / σ)          forward speed in the base frame
+//     + w_yaw · exp(−(ωz_cmd − ω̄z)² / σ)           yaw rate about world z
 //     − w_slip · Σ_feet in contact |v_foot,xy|²     foot slip, (m/s)²
 //     − w_clearance · Σ_feet in mid-swing max(0, h* − h) / h*   (foot below the target height
 //                                                     h* in the middle half of its TG swing)
 //     − w_action_rate · Σ_joints (q*_t − q*_{t−1})²   smoothness of the joint targets, rad²
+//     + w_gait · (feet whose contact agrees with the TG's stance/swing schedule) / 4
 //     + alive
+// v̄x and ω̄z are the base's speeds low-passed over tracking_filter_s (Rollout keeps the filter;
+// 0: the instantaneous speeds). A trot's body sways in yaw at the stride frequency by more than
+// the command itself; rewarding the low-passed rate pays for tracking the mean, which is what a
+// heading controller can deliver, instead of for damping the sway.
+// The gait term keeps the learned feedback from blurring the gait's contact pattern (the
+// diagonal pairs of a trot, the front and hind pairs of a bound), which the contact-pattern
+// metric must recognise.
 #pragma once
 
 #include <Eigen/Core>
@@ -21,27 +29,40 @@ namespace solobench::train {
 
 struct RewardConfig {
   double tracking_sigma = 0.25;  // legged_gym's tracking_sigma
+  double tracking_filter_s = 0;  // time constant of the tracked speeds' low-pass, s
   double w_vx = 1.0;
   double w_yaw = 0.5;
   double w_slip = 0.2;
   double w_clearance = 0.1;
   double clearance_target_m = 0.04;
   double w_action_rate = 0.5;
+  double w_gait = 0;
   double alive = 0.2;
 };
 nlohmann::ordered_json RewardConfigToJson(const RewardConfig& c);
 RewardConfig RewardConfigFromJson(const nlohmann::ordered_json& j);  // missing keys: defaults
 
 struct RewardTerms {
-  double vx = 0, yaw = 0, slip = 0, clearance = 0, action_rate = 0, alive = 0;
-  double total() const { return vx + yaw - slip - clearance - action_rate + alive; }
+  double vx = 0, yaw = 0, slip = 0, clearance = 0, action_rate = 0, gait = 0, alive = 0;
+  double total() const { return vx + yaw - slip - clearance - action_rate + gait + alive; }
 };
 
-// One step's terms (already weighted). `foot_radius_m` turns foot centres into sole heights
-// above z = 0 (flat ground); swing flags and progress come from the TG.
+// The base's tracked speeds: forward (base frame x, m/s) and yaw rate (world z, rad/s).
+struct TrackedSpeeds {
+  double vx_m_s = 0, yaw_rate_rad_s = 0;
+};
+TrackedSpeeds InstantSpeeds(const sim::RobotState& s);
+// One low-pass step of `filtered` towards `now` over dt (time constant c.tracking_filter_s).
+TrackedSpeeds FilterSpeeds(const RewardConfig& c, const TrackedSpeeds& filtered,
+                           const TrackedSpeeds& now, double dt_s);
+
+// One step's terms (already weighted). `tracked` are the speeds the tracking terms compare with
+// the command; `foot_radius_m` turns foot centres into sole heights above z = 0 (flat ground);
+// swing flags and progress come from the TG.
 RewardTerms StepReward(const RewardConfig& c, const sim::RobotState& s,
-                       const episode::CommandSample& cmd, const Eigen::VectorXd& target,
-                       const Eigen::VectorXd& prev_target, const std::array<bool, 4>& swing,
+                       const episode::CommandSample& cmd, const TrackedSpeeds& tracked,
+                       const Eigen::VectorXd& target, const Eigen::VectorXd& prev_target,
+                       const std::array<bool, 4>& swing,
                        const std::array<double, 4>& swing_progress, double foot_radius_m);
 
 }  // namespace solobench::train

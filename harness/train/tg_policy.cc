@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 
@@ -56,9 +57,9 @@ Gait ParseGait(const std::string& name) {
 GaitShape GaitShapeFor(Gait gait) {
   switch (gait) {
     case Gait::kTrot:
-      return {{0.0, 0.5, 0.5, 0.0}, 0.5};
+      return {{0.0, 0.5, 0.5, 0.0}, 0.6};
     case Gait::kLeap:
-      return {{0.0, 0.0, 0.5, 0.5}, 0.5};
+      return {{0.0, 0.0, 0.5, 0.5}, 0.6};
     case Gait::kCrawl:
       return {{0.0, 0.5, 0.75, 0.25}, 0.75};  // FL, HR, FR, HL: lateral sequence
   }
@@ -71,6 +72,14 @@ TgPolicyParams DefaultTgParams(const sim::RobotModel& model, Gait gait) {
   p.gait = gait;
   for (const auto& j : model.joints) p.joint_order.push_back(j.name);
   p.shape = GaitShapeFor(gait);
+  // Loop gains and the turn split from open-loop trials of the TG alone (zero feedback) on solo9
+  // trot under Table I: mean yaw rate within 0.1 rad/s of −0.4; odometry read 0.6 m/s while
+  // the base made 0.5.
+  p.tg.turn_per_radps = 0.4;
+  p.tg.heading_gain = 1.0;
+  p.tg.speed_kp = 0.1;
+  p.tg.speed_ki = 0.3;
+  p.tg.odometry_scale = 0.85;
   if (gait == Gait::kCrawl) {
     p.tg.frequency_hz = 1.2;
     p.tg.crouch_rad = 0.3;
@@ -94,10 +103,18 @@ nlohmann::ordered_json TgParamsToJson(const TgPolicyParams& p) {
   j["joint_order"] = p.joint_order;
   j["gait_shape"] = {{"phase_offset_cycle", p.shape.phase_offset},
                      {"duty_factor", p.shape.duty_factor}};
-  j["tg"] = {{"frequency_hz", p.tg.frequency_hz},     {"stride_rad", p.tg.stride_rad},
-             {"stride_per_mps", p.tg.stride_per_mps}, {"lift_rad", p.tg.lift_rad},
-             {"turn_per_radps", p.tg.turn_per_radps}, {"waist_rad", p.tg.waist_rad},
-             {"crouch_rad", p.tg.crouch_rad}};
+  j["tg"] = {{"frequency_hz", p.tg.frequency_hz},
+             {"stride_rad", p.tg.stride_rad},
+             {"stride_per_mps", p.tg.stride_per_mps},
+             {"lift_rad", p.tg.lift_rad},
+             {"turn_per_radps", p.tg.turn_per_radps},
+             {"waist_rad", p.tg.waist_rad},
+             {"crouch_rad", p.tg.crouch_rad},
+             {"heading_gain", p.tg.heading_gain},
+             {"speed_kp", p.tg.speed_kp},
+             {"speed_ki", p.tg.speed_ki},
+             {"waist_twist_per_radps", p.tg.waist_twist_per_radps},
+             {"odometry_scale", p.tg.odometry_scale}};
   j["modulation"] = {{"frequency_hz", p.modulation.frequency_hz},
                      {"stride_rad", p.modulation.stride_rad},
                      {"lift_rad", p.modulation.lift_rad},
@@ -133,6 +150,14 @@ TgPolicyParams TgParamsFromJson(const nlohmann::ordered_json& j) {
   p.tg.turn_per_radps = Field<double>(tg, "turn_per_radps", "tg");
   p.tg.waist_rad = Field<double>(tg, "waist_rad", "tg");
   p.tg.crouch_rad = Field<double>(tg, "crouch_rad", "tg");
+  // Feedback loops added after the first policies were shipped: absent means off.
+  if (tg.contains("heading_gain")) p.tg.heading_gain = Field<double>(tg, "heading_gain", "tg");
+  if (tg.contains("speed_kp")) p.tg.speed_kp = Field<double>(tg, "speed_kp", "tg");
+  if (tg.contains("speed_ki")) p.tg.speed_ki = Field<double>(tg, "speed_ki", "tg");
+  if (tg.contains("odometry_scale"))
+    p.tg.odometry_scale = Field<double>(tg, "odometry_scale", "tg");
+  if (tg.contains("waist_twist_per_radps"))
+    p.tg.waist_twist_per_radps = Field<double>(tg, "waist_twist_per_radps", "tg");
   const auto& mod = j.at("modulation");
   p.modulation.frequency_hz = Field<double>(mod, "frequency_hz", "modulation");
   p.modulation.stride_rad = Field<double>(mod, "stride_rad", "modulation");
@@ -179,7 +204,13 @@ TgPolicyParams LoadTgPolicy(const std::filesystem::path& file) {
   }
 }
 
-TgPolicy::TgPolicy(TgPolicyParams params, const sim::RobotModel& model) : p_(std::move(params)) {
+double HeadingOf(const Eigen::Quaterniond& q_WR) {
+  const Eigen::Vector3d x = q_WR * Eigen::Vector3d::UnitX();
+  return std::atan2(x.y(), x.x());
+}
+
+TgPolicy::TgPolicy(TgPolicyParams params, const sim::RobotModel& model)
+    : p_(std::move(params)), model_(model) {
   n_ = model.num_dofs();
   if (p_.robot != model.spec.name)
     throw std::invalid_argument("tg policy for robot " + p_.robot + ", not " + model.spec.name);
@@ -204,7 +235,29 @@ TgPolicy::TgPolicy(TgPolicyParams params, const sim::RobotModel& model) : p_(std
     if (legs_[k].hfe < 0 || legs_[k].kfe < 0)
       throw std::invalid_argument("tg policy: robot lacks " + leg + "_HFE / " + leg + "_KFE");
     legs_[k].knee_sign = default_q_[legs_[k].kfe] >= 0 ? 1.0 : -1.0;
+    foot_link_[k] = model.LinkIndex(leg + "_FOOT");
+    for (size_t f = 0; f < model.spec.feet.size() && foot_link_[k] < 0; ++f)
+      if (model.spec.feet[f].link.rfind(leg, 0) == 0) foot_link_[k] = model.foot_links[f];
+    if (foot_link_[k] < 0) throw std::invalid_argument("tg policy: robot lacks a foot for " + leg);
   }
+}
+
+double TgPolicy::OdometrySpeed(const Eigen::VectorXd& q, const Eigen::VectorXd& dq,
+                               const std::array<bool, 4>& stance) const {
+  // Foot velocity relative to the root by a forward difference of the kinematics along dq;
+  // a planted foot moves backwards under the root as fast as the root moves forwards.
+  constexpr double kEps = 1e-3;  // s
+  const auto X0 = model_.LinkPoses(Eigen::Isometry3d::Identity(), q);
+  const auto X1 = model_.LinkPoses(Eigen::Isometry3d::Identity(), q + kEps * dq);
+  double sum = 0;
+  int count = 0;
+  for (int k = 0; k < 4; ++k) {
+    if (!stance[k]) continue;
+    const int l = foot_link_[k];
+    sum -= (X1[l].translation().x() - X0[l].translation().x()) / kEps;
+    ++count;
+  }
+  return count > 0 ? sum / count : std::numeric_limits<double>::quiet_NaN();
 }
 
 std::unique_ptr<episode::PolicyState> TgPolicy::NewEpisode() const {
@@ -215,14 +268,15 @@ std::unique_ptr<episode::PolicyState> TgPolicy::NewEpisode() const {
 
 Eigen::VectorXd TgPolicy::TgOffsets(double phase, const episode::CommandSample& command,
                                     const Eigen::Vector4d& mod, std::array<bool, 4>* swing,
-                                    std::array<double, 4>* progress) const {
+                                    std::array<double, 4>* progress, double stride_extra_rad,
+                                    double turn_signal_rad_s) const {
   Eigen::VectorXd off = Eigen::VectorXd::Zero(n_);
   const double pi = std::numbers::pi;
   const double duty = Clip(p_.shape.duty_factor, 0.05, 0.95);
-  const double stride =
-      p_.tg.stride_rad + p_.tg.stride_per_mps * command.vx_m_s + mod[1] * p_.modulation.stride_rad;
-  const double turn =
-      p_.tg.turn_per_radps * command.yaw_rate_rad_s + mod[3] * p_.modulation.turn_rad;
+  const double stride = p_.tg.stride_rad + p_.tg.stride_per_mps * command.vx_m_s +
+                        mod[1] * p_.modulation.stride_rad + stride_extra_rad;
+  const double w = std::isnan(turn_signal_rad_s) ? command.yaw_rate_rad_s : turn_signal_rad_s;
+  const double turn = p_.tg.turn_per_radps * w + mod[3] * p_.modulation.turn_rad;
   const double lift = std::max(0.0, p_.tg.lift_rad + mod[2] * p_.modulation.lift_rad);
   for (int k = 0; k < 4; ++k) {
     const Leg& leg = legs_[k];
@@ -247,7 +301,8 @@ Eigen::VectorXd TgPolicy::TgOffsets(double phase, const episode::CommandSample& 
     if (swing) (*swing)[k] = sw;
     if (progress) (*progress)[k] = s;
   }
-  if (waist_ >= 0) off[waist_] += p_.tg.waist_rad * std::sin(2 * pi * phase);
+  if (waist_ >= 0)
+    off[waist_] += p_.tg.waist_twist_per_radps * w + p_.tg.waist_rad * std::sin(2 * pi * phase);
   return off;
 }
 
@@ -277,13 +332,34 @@ void TgPolicy::Act(episode::PolicyState& state, const sim::RobotState& observed,
 
   // Advance the phase over the time since the last step (none on the first).
   const double dt = s.started ? std::max(0.0, observed.t_s - s.last_t_s) : 0.0;
+  const double heading = HeadingOf(observed.q_WR);
+  if (!s.started) s.heading_target_rad = heading;
   s.started = true;
   s.last_t_s = observed.t_s;
+
+  // Heading loop: integrate the command, never let the target run away from the base.
+  s.heading_target_rad += command.yaw_rate_rad_s * dt;
+  double e_heading = std::remainder(s.heading_target_rad - heading, 2 * pi);
+  e_heading = Clip(e_heading, -kMaxHeadingErrorRad, kMaxHeadingErrorRad);
+  s.heading_target_rad = heading + e_heading;
+
+  // Speed loop on leg odometry over the feet the TG had in stance.
+  std::array<bool, 4> stance;
+  for (int k = 0; k < 4; ++k) stance[k] = !s.swing[k];
+  const double v_odo = OdometrySpeed(observed.q, observed.dq, stance);
+  if (std::isfinite(v_odo) && dt > 0)
+    s.speed_estimate_m_s +=
+        dt / (kSpeedFilterS + dt) * (p_.tg.odometry_scale * v_odo - s.speed_estimate_m_s);
+  const double e_speed = command.vx_m_s - s.speed_estimate_m_s;
+  s.speed_integral_rad = Clip(s.speed_integral_rad + p_.tg.speed_ki * e_speed * dt,
+                              -kMaxSpeedIntegralRad, kMaxSpeedIntegralRad);
   const double f = std::max(0.2, p_.tg.frequency_hz + mod[0] * p_.modulation.frequency_hz);
   s.phase += f * dt;
   s.phase -= std::floor(s.phase);
 
-  const Eigen::VectorXd tg = TgOffsets(s.phase, command, mod, &s.swing, &s.swing_progress);
+  const Eigen::VectorXd tg = TgOffsets(s.phase, command, mod, &s.swing, &s.swing_progress,
+                                       p_.tg.speed_kp * e_speed + s.speed_integral_rad,
+                                       command.yaw_rate_rad_s + p_.tg.heading_gain * e_heading);
   out->resize(n_);
   for (int i = 0; i < n_; ++i) {
     const double q = default_q_[i] + tg[i] + p_.feedback_scale_rad * Clip(u[i], -1.0, 1.0);

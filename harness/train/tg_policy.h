@@ -15,7 +15,25 @@
 //            u's first n entries (clipped ±1, times feedback_scale_rad) are added to the joint
 //            targets; the last four modulate the TG: Δf, ΔA, Δlift, Δturn (clipped ±1 times
 //            the modulation scales).
+//   heading  the TG keeps a heading target, integrating the yaw-rate command from the heading
+//            the episode started with; the heading error e (from the base quaternion, clipped
+//            to ±kMaxHeadingErrorRad, the target dragged along beyond that so it cannot wind up)
+//            makes the turn signal w = yaw_cmd + heading_gain·e (rad/s). The mean yaw rate then
+//            follows the command, which an open-loop stride split cannot do under Table I
+//            randomization. The stride split is turn_per_radps·w.
+//   speed    leg odometry: the base's forward speed estimated from the TG-stance feet's
+//            velocities relative to the root (forward kinematics of q and dq, assuming the
+//            feet do not slip) times odometry_scale (< 1: what slip on Table I's friction
+//            range takes away, calibrated by training), low-passed with kSpeedFilterS. The
+//            stride gets
+//            speed_kp·(vx_cmd − v̂) plus an integral (speed_ki, clipped ±kMaxSpeedIntegralRad).
+//   waist    solo9's waist twists by waist_twist_per_radps·w: rolling the front and rear halves
+//            apart tilts the legs' swing planes the opposite ways, so the front feet push
+//            sideways against the hind feet and the body yaws (how a waist about x turns a robot
+//            whose legs only swing fore and aft); plus waist_rad·sin(2πφ).
 //   output   q_target = q_default + TG + feedback, tracked by PD (kp, kd) with no feed-forward.
+// Heading, odometry and the phase use only the actor observation (quaternion, q, dq) and the
+// policy's own state, so the policy stays deployable on the real robot's sensors.
 //
 // Parameter file (JSON): {"format": "solobench-tg-policy", "robot", "gait", "joint_order",
 // "tg": {...}, "modulation": {...}, "feedback": {"rows", "cols", "matrix" (row-major)},
@@ -24,8 +42,10 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <array>
 #include <filesystem>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -33,6 +53,7 @@
 #include <nlohmann/json.hpp>
 
 #include "harness/episode/policy.h"
+#include "harness/sim/robot_model.h"
 
 namespace solobench::train {
 
@@ -47,8 +68,10 @@ struct GaitShape {
   std::array<double, 4> phase_offset{};
   double duty_factor = 0.5;
 };
-// trot: FL+HR at 0, FR+HL at 0.5; leap: front pair 0, hind pair 0.5; crawl: four-beat walk
-// FL 0, HR 0.25, FR 0.5, HL 0.75 (lateral sequence) with duty 0.75.
+// trot: FL+HR at 0, FR+HL at 0.5; leap: front pair 0, hind pair 0.5; both with duty 0.6 (a
+// little overlap of the pairs' stances: with exactly 0.5 the body rolls about the support
+// diagonal and the swing feet strike early, which blurs the contact pattern); crawl: four-beat
+// walk FL 0, HR 0.25, FR 0.5, HL 0.75 (lateral sequence) with duty 0.75.
 GaitShape GaitShapeFor(Gait gait);
 
 struct TgParams {
@@ -59,7 +82,15 @@ struct TgParams {
   double turn_per_radps = 0.2;   // stride difference right − left per rad/s of yaw command / 2
   double waist_rad = 0;          // waist oscillation amplitude (solo9)
   double crouch_rad = 0;         // constant knee bend (crawl: lowered base)
+  double heading_gain = 0;       // turn signal, rad/s per rad of heading error
+  double speed_kp = 0;           // stride, rad per m/s of estimated forward-speed error
+  double speed_ki = 0;           // stride integral, rad per m of accumulated speed error
+  double odometry_scale = 1;     // leg-odometry speed → base speed
+  double waist_twist_per_radps = 0;  // static waist twist, rad per rad/s of turn signal
 };
+inline constexpr double kMaxHeadingErrorRad = 0.5;
+inline constexpr double kMaxSpeedIntegralRad = 0.25;
+inline constexpr double kSpeedFilterS = 0.25;
 
 struct ModulationScales {
   double frequency_hz = 0.5;
@@ -109,7 +140,13 @@ struct TgState : episode::PolicyState {
   std::array<bool, 4> swing{};             // per foot (FL, FR, HL, HR): in TG swing
   std::array<double, 4> swing_progress{};  // s ∈ [0, 1) within swing; 0 in stance
   Eigen::VectorXd last_input;              // the raw (unnormalized) policy input of the last step
+  double heading_target_rad = 0;           // integrated yaw-rate command
+  double speed_estimate_m_s = 0;           // low-passed leg odometry
+  double speed_integral_rad = 0;           // stride integral term
 };
+
+// Heading of the base x axis projected on the world xy plane, rad in (−π, π].
+double HeadingOf(const Eigen::Quaterniond& q_WR);
 
 class TgPolicy : public episode::Policy {
  public:
@@ -123,9 +160,17 @@ class TgPolicy : public episode::Policy {
   const TgPolicyParams& params() const { return p_; }
 
   // The TG alone (no feedback, no modulation) at global phase φ: joint offsets in joint order.
-  Eigen::VectorXd TgOffsets(double phase, const episode::CommandSample& command,
-                            const Eigen::Vector4d& modulation, std::array<bool, 4>* swing,
-                            std::array<double, 4>* progress) const;
+  // stride_extra_rad adds to the stride (the speed loop); turn_signal_rad_s replaces the yaw
+  // command in the turn terms (the heading loop's w); NaN: the yaw command itself.
+  Eigen::VectorXd TgOffsets(
+      double phase, const episode::CommandSample& command, const Eigen::Vector4d& modulation,
+      std::array<bool, 4>* swing, std::array<double, 4>* progress, double stride_extra_rad = 0,
+      double turn_signal_rad_s = std::numeric_limits<double>::quiet_NaN()) const;
+
+  // Leg odometry: the base's forward speed (root frame x, m/s) from joint angles and rates,
+  // averaged over the feet flagged in `stance`; NaN when none is.
+  double OdometrySpeed(const Eigen::VectorXd& q, const Eigen::VectorXd& dq,
+                       const std::array<bool, 4>& stance) const;
 
  private:
   struct Leg {
@@ -137,7 +182,9 @@ class TgPolicy : public episode::Policy {
   int n_ = 0;
   int waist_ = -1;
   std::array<Leg, 4> legs_;
+  std::array<int, 4> foot_link_{-1, -1, -1, -1};  // per leg, index into model_.links
   Eigen::VectorXd default_q_;
+  sim::RobotModel model_;  // for the odometry's forward kinematics
 };
 
 // Registers backend "tg" (PolicySpec.file: the parameter file). Safe to call more than once.

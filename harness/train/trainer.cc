@@ -242,7 +242,14 @@ TrainConfig TrainConfigFromJson(const Json& j) {
     c.kp_Nm_per_rad = j.value("kp_Nm_per_rad", c.kp_Nm_per_rad);
     c.kd_Nm_s_per_rad = j.value("kd_Nm_s_per_rad", c.kd_Nm_s_per_rad);
     c.feedback_scale_rad = j.value("feedback_scale_rad", c.feedback_scale_rad);
-    if (j.contains("tg_scale")) c.tg_scale = j["tg_scale"].get<std::array<double, kNumTgParams>>();
+    if (j.contains("tg_scale")) {
+      const auto v = j["tg_scale"].get<std::vector<double>>();
+      if (v.size() != kNumTgParams)
+        throw std::invalid_argument("train config: tg_scale must hold " +
+                                    std::to_string(kNumTgParams) + " values, got " +
+                                    std::to_string(v.size()));
+      std::copy(v.begin(), v.end(), c.tg_scale.begin());
+    }
   } catch (const nlohmann::json::exception& e) {
     throw std::invalid_argument(std::string("train config: ") + e.what());
   }
@@ -273,7 +280,14 @@ TgPolicyParams ParamsFromTheta(const TrainConfig& c, const sim::RobotModel& mode
   p.tg.stride_per_mps += s[2] * theta[2];
   p.tg.lift_rad += s[3] * theta[3];
   p.tg.turn_per_radps += s[4] * theta[4];
-  if (model.JointIndex("waist") >= 0) p.tg.waist_rad += s[5] * theta[5];
+  p.tg.heading_gain += s[6] * theta[6];
+  p.tg.speed_kp += s[7] * theta[7];
+  p.tg.speed_ki += s[8] * theta[8];
+  p.tg.odometry_scale += s[10] * theta[10];
+  if (model.JointIndex("waist") >= 0) {
+    p.tg.waist_rad += s[5] * theta[5];
+    p.tg.waist_twist_per_radps += s[9] * theta[9];
+  }
   int k = kNumTgParams;
   for (int r = 0; r < p.feedback.rows(); ++r)
     for (int col = 0; col < p.feedback.cols(); ++col) p.feedback(r, col) = theta[k++];
@@ -298,6 +312,7 @@ RolloutResult Rollout(const sim::RobotModel& model, const TgPolicy& policy,
   const long steps = std::lround(duration_s / sim.control_dt_s());
   std::vector<sim::JointCommand> action;
   Eigen::VectorXd target(model.num_dofs());
+  TrackedSpeeds tracked;  // the filter starts from rest, as the robot does
   for (long k = 0; k < steps; ++k) {
     const Eigen::VectorXd prev = ts.prev_target;
     policy.Act(ts, sim.state(), command, &action);
@@ -308,8 +323,9 @@ RolloutResult Rollout(const sim::RobotModel& model, const TgPolicy& policy,
       out.fell = true;
       break;
     }
-    const RewardTerms r =
-        StepReward(reward, sim.state(), command, target, prev, ts.swing, ts.swing_progress, foot_r);
+    tracked = FilterSpeeds(reward, tracked, InstantSpeeds(sim.state()), sim.control_dt_s());
+    const RewardTerms r = StepReward(reward, sim.state(), command, tracked, target, prev, ts.swing,
+                                     ts.swing_progress, foot_r);
     out.ret += r.total();
     ++out.steps;
   }
@@ -505,6 +521,7 @@ EvaluationSummary Evaluate(const sim::RobotModel& model, const TgPolicyParams& p
   spec.commands.vx_m_s = vx_cmd;
   spec.commands.yaw_rate_rad_s = yaw_cmd;
   spec.duration_s = duration_s;
+  spec.metrics.expected_gait = ToString(params.gait);
   std::vector<std::map<std::string, double>> m(episodes);
   std::vector<bool> survived(episodes);
   ParallelFor(episodes, threads, [&](int e) {
@@ -517,7 +534,7 @@ EvaluationSummary Evaluate(const sim::RobotModel& model, const TgPolicyParams& p
   s.vx_cmd = vx_cmd;
   s.yaw_cmd = yaw_cmd;
   s.episodes = episodes;
-  double fs = 0, fm = 0, ys = 0, ym = 0;
+  double fs = 0, fm = 0, ys = 0, ym = 0, fe = 0, ye = 0, wr = 0, gm = 0;
   std::map<std::string, int> votes;
   for (int e = 0; e < episodes; ++e) {
     const auto get = [&](const char* k) {
@@ -536,8 +553,16 @@ EvaluationSummary Evaluate(const sim::RobotModel& model, const TgPolicyParams& p
     fm += get("forward_speed_mae_m_s");
     ys += get("yaw_rate_mean_rad_s");
     ym += get("yaw_rate_mae_rad_s");
+    fe += get("forward_speed_error_m_s");
+    ye += get("yaw_rate_error_rad_s");
+    wr += get("waist_angle_rms_rad");
+    gm += get("gait_match");
   }
   if (s.survived > 0) {
+    s.forward_speed_error = fe / s.survived;
+    s.yaw_rate_error = ye / s.survived;
+    s.waist_rms = wr / s.survived;
+    s.gait_match = gm / s.survived;
     s.forward_speed_mean = fs / s.survived;
     s.forward_speed_mae = fm / s.survived;
     s.yaw_rate_mean = ys / s.survived;
@@ -556,13 +581,13 @@ void PrintEvaluation(const EvaluationSummary& s, std::ostream& out) {
   char buf[512];
   std::snprintf(buf, sizeof buf,
                 "command vx %.2f m/s, yaw %.2f rad/s: survival %d/%d (%.1f %%); forward speed "
-                "mean %.3f m/s (|mean-cmd| %.3f, MAE %.3f); yaw rate mean %.3f rad/s "
-                "(|mean-cmd| %.3f, MAE %.3f); gait %s\n",
+                "mean %.3f m/s (error %.3f, MAE %.3f); yaw rate mean %.3f rad/s "
+                "(error %.3f, MAE %.3f); waist RMS %.3f rad; gait %s, recognised %.0f %%\n",
                 s.vx_cmd, s.yaw_cmd, s.survived, s.episodes,
                 s.episodes ? 100.0 * s.survived / s.episodes : 0.0, s.forward_speed_mean,
-                std::abs(s.forward_speed_mean - s.vx_cmd), s.forward_speed_mae, s.yaw_rate_mean,
-                std::abs(s.yaw_rate_mean - s.yaw_cmd), s.yaw_rate_mae,
-                s.majority_gait.empty() ? "-" : s.majority_gait.c_str());
+                s.forward_speed_error, s.forward_speed_mae, s.yaw_rate_mean, s.yaw_rate_error,
+                s.yaw_rate_mae, s.waist_rms,
+                s.majority_gait.empty() ? "-" : s.majority_gait.c_str(), 100.0 * s.gait_match);
   out << buf;
   out << "  gait per episode:";
   for (const auto& g : s.gaits) out << " " << g;

@@ -1,8 +1,9 @@
 // `solobench train`: ARS (ars.h) over the parameters of a tg policy (tg_policy.h) for one robot
 // and gait, on flat ground with Table I randomization.
 //
-// Parameters θ = [6 TG values, feedback matrix row-major]; the TG values are
-// base + scale·θ_i (frequency, stride, stride per m/s, lift, turn per rad/s, waist amplitude),
+// Parameters θ = [10 TG values, feedback matrix row-major]; the TG values are
+// base + scale·θ_i (frequency, stride, stride per m/s, lift, turn per rad/s, waist amplitude,
+// heading gain, speed kp, speed ki, waist twist per rad/s of turn signal, odometry scale),
 // with the base from DefaultTgParams, so θ = 0 is the hand-set TG without feedback.
 //
 // Rollouts: iteration k, direction i: both θ ± νδ_i run with simulation seed
@@ -40,7 +41,7 @@ namespace solobench::train {
 
 inline constexpr uint64_t kCommandStream = 0x636d64;  // "cmd"
 inline constexpr uint64_t kEvalStream = 0x6576616c;   // "eval"
-inline constexpr int kNumTgParams = 6;
+inline constexpr int kNumTgParams = 11;
 
 struct TrainConfig {
   std::string robot = "solo8";
@@ -63,8 +64,9 @@ struct TrainConfig {
   double obs_min_std = 0.01;
   double kp_Nm_per_rad = 20, kd_Nm_s_per_rad = 0.5;
   double feedback_scale_rad = 0.3;
-  // Per-unit scales of the TG entries of θ (Hz, rad, rad per m/s, rad, rad per rad/s, rad).
-  std::array<double, kNumTgParams> tg_scale{1.0, 0.2, 0.3, 0.3, 0.3, 0.2};
+  // Per-unit scales of the TG entries of θ (Hz, rad, rad per m/s, rad, rad per rad/s, rad,
+  // rad/s per rad, rad per m/s, rad per m, rad per rad/s, 1).
+  std::array<double, kNumTgParams> tg_scale{1.0, 0.2, 0.3, 0.3, 0.3, 0.2, 1.0, 0.1, 0.3, 0.5, 0.2};
 };
 nlohmann::ordered_json TrainConfigToJson(const TrainConfig& c);
 // Keys missing from `j` keep the defaults; unknown keys throw std::invalid_argument.
@@ -117,6 +119,9 @@ struct EvaluationSummary {
   int episodes = 0, survived = 0;
   double forward_speed_mean = NAN, forward_speed_mae = NAN;  // over surviving episodes
   double yaw_rate_mean = NAN, yaw_rate_mae = NAN;
+  // Means over surviving episodes of each episode's |window mean − command| (the competence
+  // errors), of the waist angle RMS (NaN without a waist), and of gait_match.
+  double forward_speed_error = NAN, yaw_rate_error = NAN, waist_rms = NAN, gait_match = NAN;
   std::vector<std::string> gaits;  // AnalyzeGait label per episode
   // Per episode: duty factors FL FR HL HR, then touchdown phase offsets FR HL HR (cycles).
   std::vector<std::array<double, 7>> patterns;

@@ -154,3 +154,20 @@ TEST(Gait, LabelsAndCodesRoundTrip) {
 
 }  // namespace
 }  // namespace solobench::metrics
+
+namespace solobench::metrics {
+namespace {
+
+TEST(ExpectedGaitType, PolicyGaitsToLabels) {
+  EXPECT_EQ(ExpectedGaitType("trot"), GaitType::kTrot);
+  EXPECT_EQ(ExpectedGaitType("leap"), GaitType::kBound);
+  EXPECT_EQ(ExpectedGaitType("bound"), GaitType::kBound);
+  EXPECT_EQ(ExpectedGaitType("crawl"), GaitType::kWalk);
+  EXPECT_EQ(ExpectedGaitType("walk"), GaitType::kWalk);
+  EXPECT_EQ(ExpectedGaitType("pronk"), GaitType::kPronk);
+  EXPECT_EQ(ExpectedGaitType("none"), GaitType::kUnknown);
+  EXPECT_EQ(ExpectedGaitType(""), GaitType::kUnknown);
+}
+
+}  // namespace
+}  // namespace solobench::metrics

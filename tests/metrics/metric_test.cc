@@ -88,6 +88,29 @@ TEST(ComputeMetrics, PaperTurn) {
   EXPECT_NEAR(m.at("phase_offset_fr_cycle"), 0.5, 0.02);
 }
 
+TEST(ComputeMetrics, ErrorsOfTheWindowMeans) {
+  Trajectory traj = Solo9Turn();
+  for (auto& s : traj.samples) {
+    s.cmd_vx_m_s = 0.7;            // 0.1 m/s faster than the base goes
+    s.cmd_yaw_rate_rad_s = -0.25;  // 0.15 rad/s less than it turns
+  }
+  const auto m = ComputeMetrics(traj, {});
+  EXPECT_NEAR(m.at("forward_speed_error_m_s"), 0.1, 1e-12);
+  EXPECT_NEAR(m.at("yaw_rate_error_rad_s"), 0.15, 1e-12);
+  EXPECT_NEAR(ComputeMetrics(Solo9Turn(), {}).at("yaw_rate_error_rad_s"), 0.0, 1e-12);
+}
+
+TEST(ComputeMetrics, GaitMatchAgainstThePolicysGait) {
+  MetricOptions o;
+  o.expected_gait = "trot";
+  EXPECT_EQ(ComputeMetrics(Solo9Turn(), o).at("gait_match"), 1.0);
+  o.expected_gait = "leap";  // a bound was expected, the feet trot
+  EXPECT_EQ(ComputeMetrics(Solo9Turn(), o).at("gait_match"), 0.0);
+  o.expected_gait = "none";  // no expectation (pd_hold)
+  EXPECT_TRUE(std::isnan(ComputeMetrics(Solo9Turn(), o).at("gait_match")));
+  EXPECT_TRUE(std::isnan(ComputeMetrics(Solo9Turn(), {}).at("gait_match")));
+}
+
 TEST(ComputeMetrics, StandingRobot) {
   const auto m = ComputeMetrics(MakeTrajectory(15.0), {});
   EXPECT_EQ(m.at("foot_slip_m_s"), 0.0);

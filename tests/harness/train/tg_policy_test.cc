@@ -36,7 +36,7 @@ TEST(TgPolicy, GaitsHaveTheDocumentedPhaseOffsets) {
     double duty;
   };
   for (const Case& c :
-       {Case{Gait::kTrot, {0, 0.5, 0.5, 0}, 0.5}, Case{Gait::kLeap, {0, 0, 0.5, 0.5}, 0.5},
+       {Case{Gait::kTrot, {0, 0.5, 0.5, 0}, 0.6}, Case{Gait::kLeap, {0, 0, 0.5, 0.5}, 0.6},
         Case{Gait::kCrawl, {0, 0.5, 0.75, 0.25}, 0.75}}) {
     const TgPolicy p(DefaultTgParams(m, c.gait), m);
     std::array<double, 4> td, duty;
@@ -96,6 +96,76 @@ TEST(TgPolicy, FileRoundTripAndBackend) {
   ASSERT_EQ(out.size(), 9u);
   for (const auto& c : out) EXPECT_TRUE(std::isfinite(c.q_target_rad));
   EXPECT_THROW(TgPolicy(q, sim::LoadRobotModel(kRobots, "solo8")), std::invalid_argument);
+}
+
+TEST(TgPolicy, HeadingOfIgnoresRollAndPitch) {
+  const Eigen::Quaterniond yawed(Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitZ()));
+  EXPECT_NEAR(HeadingOf(yawed), 0.7, 1e-12);
+  const Eigen::Quaterniond tilted =
+      yawed * Eigen::Quaterniond(Eigen::AngleAxisd(0.2, Eigen::Vector3d::UnitY())) *
+      Eigen::Quaterniond(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitX()));
+  EXPECT_NEAR(HeadingOf(tilted), 0.7, 1e-12);  // z-y-x Euler: pitch and roll keep x's heading
+}
+
+// A planted foot under a hip swinging at 1 rad/s: the base moves forward at the hip-to-foot
+// height per second (HFE rotates the leg about the body y axis; + moves the foot back).
+TEST(TgPolicy, OdometryIsTheStanceFootVelocityReversed) {
+  for (const char* robot : {"solo8", "solo9", "solo12"}) {
+    const sim::RobotModel m = sim::LoadRobotModel(kRobots, robot);
+    const TgPolicy p(DefaultTgParams(m, Gait::kTrot), m);
+    Eigen::VectorXd q(m.num_dofs());
+    for (int i = 0; i < m.num_dofs(); ++i) q[i] = m.joints[i].default_rad;
+    const auto X = m.LinkPoses(Eigen::Isometry3d::Identity(), q);
+    const double height = X[m.joints[m.JointIndex("FL_HFE")].link].translation().z() -
+                          X[m.LinkIndex("FL_FOOT")].translation().z();
+    Eigen::VectorXd dq = Eigen::VectorXd::Zero(m.num_dofs());
+    dq[m.JointIndex("FL_HFE")] = 1.0;
+    dq[m.JointIndex("HR_HFE")] = 3.0;  // in swing: not counted
+    EXPECT_NEAR(p.OdometrySpeed(q, dq, {true, false, false, false}), height, 1e-3) << robot;
+    EXPECT_NEAR(p.OdometrySpeed(q, dq, {true, true, false, false}), height / 2, 1e-3) << robot;
+    EXPECT_TRUE(std::isnan(p.OdometrySpeed(q, dq, {false, false, false, false})));
+  }
+}
+
+// Commanded straight, the base turned 0.2 rad to the right since the start: the heading loop
+// turns left, the stride split of a +0.2·heading_gain rad/s turn signal.
+TEST(TgPolicy, HeadingErrorTurnsBackTowardsTheTarget) {
+  const sim::RobotModel m = sim::LoadRobotModel(kRobots, "solo8");
+  TgPolicyParams params = DefaultTgParams(m, Gait::kTrot);
+  params.tg.speed_kp = params.tg.speed_ki = 0;  // isolate the heading loop
+  const TgPolicy p(params, m);
+  auto st = p.NewEpisode();
+  sim::RobotState s;
+  s.q = Eigen::VectorXd::Zero(m.num_dofs());
+  for (int i = 0; i < m.num_dofs(); ++i) s.q[i] = m.joints[i].default_rad;
+  s.dq = Eigen::VectorXd::Zero(m.num_dofs());
+  std::vector<sim::JointCommand> out;
+  p.Act(*st, s, {0.5, 0.0}, &out);  // t = 0: the heading target is the start heading, 0
+  s.t_s = 0.02;
+  s.q_WR = Eigen::Quaterniond(Eigen::AngleAxisd(-0.2, Eigen::Vector3d::UnitZ()));
+  p.Act(*st, s, {0.5, 0.0}, &out);
+  const double phase = static_cast<TgState&>(*st).phase;
+  std::array<bool, 4> sw;
+  const Eigen::VectorXd expected = p.TgOffsets(phase, {0.5, 0.0}, Eigen::Vector4d::Zero(), &sw,
+                                               nullptr, 0.0, params.tg.heading_gain * 0.2);
+  const Eigen::VectorXd straight =
+      p.TgOffsets(phase, {0.5, 0.0}, Eigen::Vector4d::Zero(), &sw, nullptr);
+  for (int i = 0; i < m.num_dofs(); ++i)
+    EXPECT_NEAR(out[i].q_target_rad - m.joints[i].default_rad, expected[i], 1e-12) << i;
+  EXPECT_GT((expected - straight).norm(), 1e-3);  // the loop did change the targets
+}
+
+TEST(TgPolicy, OlderFilesWithoutTheLoopsLoadWithThemOff) {
+  const sim::RobotModel m = sim::LoadRobotModel(kRobots, "solo8");
+  auto j = TgParamsToJson(DefaultTgParams(m, Gait::kTrot));
+  for (const char* k :
+       {"heading_gain", "speed_kp", "speed_ki", "waist_twist_per_radps", "odometry_scale"})
+    j["tg"].erase(k);
+  const TgPolicyParams p = TgParamsFromJson(j);
+  EXPECT_EQ(p.tg.heading_gain, 0.0);
+  EXPECT_EQ(p.tg.speed_kp, 0.0);
+  EXPECT_EQ(p.tg.speed_ki, 0.0);
+  EXPECT_EQ(p.tg.odometry_scale, 1.0);
 }
 
 }  // namespace
