@@ -8,6 +8,7 @@
 #include "harness/cli/cli.h"
 #include "harness/sim/robot_model.h"
 #include "harness/train/trainer.h"
+#include "reports/provenance.h"
 
 namespace solobench::cli {
 
@@ -64,6 +65,7 @@ int Train(const TrainCliOptions& o, const GlobalOptions& global, const std::stri
             << c.iterations << " iterations of " << 2 * c.ars.num_directions << " rollouts of "
             << c.rollout_s << " s, into " << out.string() << "\n"
             << std::flush;
+  const reports::RunContext ctx = reports::CollectProvenance(SOLOBENCH_SOURCE_DIR, {});
   g_train_interrupted = false;
   auto old = std::signal(SIGINT, OnTrainSigint);
   const auto t0 = std::chrono::steady_clock::now();
@@ -71,6 +73,22 @@ int Train(const TrainCliOptions& o, const GlobalOptions& global, const std::stri
       train::Train(c, global.robots_dir, out, o.resume, &std::cout, &g_train_interrupted);
   std::signal(SIGINT, old);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  // Where the policy came from, beyond what the trainer knows: the source commit (dirty when
+  // tracked files differed before training wrote its own), the version, the command and the learning curve's last row.
+  if (std::filesystem::exists(out / "policy.json")) {
+    train::TgPolicyParams p = train::LoadTgPolicy(out / "policy.json");
+    p.provenance["git_commit"] = ctx.git_commit;
+    p.provenance["git_dirty"] = ctx.git_dirty;
+    p.provenance["solobench_version"] = ctx.solobench_version;
+    p.provenance["command"] = cmdline;
+    if (!res.curve.empty()) {
+      const train::CurveRow& last = res.curve.back();
+      p.provenance["final_curve"] = {{"iteration", last.iteration},
+                                     {"mean_reward", last.mean_reward},
+                                     {"max_reward", last.max_reward}};
+    }
+    train::SaveTgPolicy(p, out / "policy.json");
+  }
   {
     std::ofstream f(out / "command.txt", o.resume ? std::ios::app : std::ios::trunc);
     f << "command: " << cmdline << "\nseed: " << c.seed << "\niterations: " << res.iteration
