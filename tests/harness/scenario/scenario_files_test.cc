@@ -39,7 +39,7 @@ TEST(ScenarioFilesTest, EveryShippedScenarioLoadsAndExpands) {
       ADD_FAILURE() << e.what();
     }
   }
-  EXPECT_EQ(count, 14);  // paper 5, courses 6, ci 1, sweeps 2
+  EXPECT_EQ(count, 15);  // paper 5, courses 6, ci 1, sweeps 2, competence 1
 }
 
 TEST(ScenarioFilesTest, NamesAreUnique) {
@@ -87,6 +87,26 @@ TEST(ScenarioFilesTest, TurningIsFigureFive) {
   EXPECT_DOUBLE_EQ(spec.commands.yaw_rate_rad_s, -0.4);
   EXPECT_EQ(spec.terrain.kind, sim::TerrainKind::kFlat);
   EXPECT_EQ(spec.episodes, 100);  // from base.json
+}
+
+// The competence bars of the shipped policies: every robot, variant and gait, 100 held-out
+// episodes of 15 s, Table I, 0.6 m/s with a -0.4 rad/s turn and straight.
+TEST(ScenarioFilesTest, CompetenceCoversEveryShippedPolicy) {
+  const LoadedScenario loaded = Load("competence/policies.json");
+  const ScenarioSpec& spec = loaded.spec;
+  EXPECT_EQ(spec.gaits, (std::vector<std::string>{"trot", "leap", "crawl"}));
+  ASSERT_EQ(spec.robots.size(), 3u);
+  EXPECT_EQ(spec.robots[1].variants, (std::vector<std::string>{"default", "fixed", "free"}));
+  EXPECT_EQ(spec.episodes, 100);
+  EXPECT_DOUBLE_EQ(spec.duration_s, 15.0);
+  EXPECT_DOUBLE_EQ(spec.commands.vx_m_s, 0.6);
+  EXPECT_EQ(spec.terrain.kind, sim::TerrainKind::kFlat);
+  EXPECT_EQ(ExpandSweep(loaded).size(), 2u);  // turning and straight
+  for (const char* robot : {"solo8", "solo9", "solo12"})
+    for (const char* gait : {"trot", "leap", "crawl"})
+      EXPECT_TRUE(fs::exists(fs::path(SOLOBENCH_SOURCE_DIR) / "robots" / robot / "policies" /
+                             gait / "config.json"))
+          << robot << " " << gait;
 }
 
 TEST(ScenarioFilesTest, SurvivalIsTableTwo) {

@@ -138,7 +138,7 @@ ScenarioSpec Sample() {
   s.episodes = 3;
   s.repeats = 2;
   s.seed = 42;
-  s.metrics = {2.0, 0.05};
+  s.metrics = {2.0, 0.05, ""};
   s.outputs = {{OutputFormat::kLatex, OutputFormat::kJunit}, {GroupKey::kGait}};
   s.render = {"top", 320, 240, 25, "checker"};
   SweepSpec sweep;
