@@ -7,6 +7,7 @@
 
 #include "harness/cli/cli.h"
 #include "harness/sim/robot_model.h"
+#include "harness/train/evaluation.h"
 #include "harness/train/trainer.h"
 #include "reports/provenance.h"
 
@@ -74,7 +75,8 @@ int Train(const TrainCliOptions& o, const GlobalOptions& global, const std::stri
   std::signal(SIGINT, old);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   // Where the policy came from, beyond what the trainer knows: the source commit (dirty when
-  // tracked files differed before training wrote its own), the version, the command and the learning curve's last row.
+  // tracked files differed before training wrote its own), the version, the command and the
+  // learning curve's last row.
   if (std::filesystem::exists(out / "policy.json")) {
     train::TgPolicyParams p = train::LoadTgPolicy(out / "policy.json");
     p.provenance["git_commit"] = ctx.git_commit;

@@ -16,6 +16,7 @@
 #include "harness/episode/episode.h"
 #include "harness/sim/rng.h"
 #include "harness/sim/simulation.h"
+#include "harness/train/parallel.h"
 #include "metrics/gait.h"
 
 namespace solobench::train {
@@ -23,32 +24,6 @@ namespace solobench::train {
 namespace {
 
 using Json = nlohmann::ordered_json;
-
-// Runs fn(0..n-1) on up to `threads` threads; rethrows the first job's exception (by index).
-void ParallelFor(int n, int threads, const std::function<void(int)>& fn) {
-  if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  threads = std::min(threads, n);
-  std::vector<std::exception_ptr> errors(n);
-  if (threads <= 1) {
-    for (int i = 0; i < n; ++i) fn(i);
-    return;
-  }
-  std::atomic<int> next{0};
-  std::vector<std::thread> pool;
-  for (int t = 0; t < threads; ++t)
-    pool.emplace_back([&] {
-      for (int i = next++; i < n; i = next++) {
-        try {
-          fn(i);
-        } catch (...) {
-          errors[i] = std::current_exception();
-        }
-      }
-    });
-  for (auto& th : pool) th.join();
-  for (auto& e : errors)
-    if (e) std::rethrow_exception(e);
-}
 
 sim::SimulationSpec SimSpec(const TrainConfig& c) {
   sim::SimulationSpec s;
@@ -148,119 +123,6 @@ std::string Duration(double s) {
 }
 
 }  // namespace
-
-Json TrainConfigToJson(const TrainConfig& c) {
-  Json j;
-  j["robot"] = c.robot;
-  j["gait"] = c.gait;
-  j["variant"] = c.variant;
-  j["seed"] = c.seed;
-  j["iterations"] = c.iterations;
-  j["threads"] = c.threads;
-  j["ars"] = {{"method", "ARS V2-t (Mania et al. 2018): normalized observations, top-b"},
-              {"num_directions", c.ars.num_directions},
-              {"top_directions", c.ars.top_directions},
-              {"step_size", c.ars.step_size},
-              {"noise_std", c.ars.noise_std}};
-  j["reward"] = RewardConfigToJson(c.reward);
-  j["rollout_s"] = c.rollout_s;
-  j["vx_min"] = c.vx_min;
-  j["vx_max"] = c.vx_max;
-  j["yaw_min"] = c.yaw_min;
-  j["yaw_max"] = c.yaw_max;
-  j["table_i"] = c.table_i;
-  j["physics_dt_s"] = c.physics_dt_s;
-  j["decimation"] = c.decimation;
-  j["eval_every"] = c.eval_every;
-  j["eval_episodes"] = c.eval_episodes;
-  j["checkpoint_every"] = c.checkpoint_every;
-  j["obs_min_std"] = c.obs_min_std;
-  j["kp_Nm_per_rad"] = c.kp_Nm_per_rad;
-  j["kd_Nm_s_per_rad"] = c.kd_Nm_s_per_rad;
-  j["feedback_scale_rad"] = c.feedback_scale_rad;
-  j["tg_scale"] = c.tg_scale;
-  return j;
-}
-
-TrainConfig TrainConfigFromJson(const Json& j) {
-  TrainConfig c;
-  if (!j.is_object()) throw std::invalid_argument("train config must be a JSON object");
-  static const std::set<std::string> known = {"robot",
-                                              "gait",
-                                              "variant",
-                                              "seed",
-                                              "iterations",
-                                              "threads",
-                                              "ars",
-                                              "reward",
-                                              "rollout_s",
-                                              "vx_min",
-                                              "vx_max",
-                                              "yaw_min",
-                                              "yaw_max",
-                                              "table_i",
-                                              "physics_dt_s",
-                                              "decimation",
-                                              "eval_every",
-                                              "eval_episodes",
-                                              "checkpoint_every",
-                                              "obs_min_std",
-                                              "kp_Nm_per_rad",
-                                              "kd_Nm_s_per_rad",
-                                              "feedback_scale_rad",
-                                              "tg_scale"};
-  for (auto it = j.begin(); it != j.end(); ++it)
-    if (!known.count(it.key()))
-      throw std::invalid_argument("train config: unknown key '" + it.key() + "'");
-  try {
-    c.robot = j.value("robot", c.robot);
-    c.gait = j.value("gait", c.gait);
-    c.variant = j.value("variant", c.variant);
-    c.seed = j.value("seed", c.seed);
-    c.iterations = j.value("iterations", c.iterations);
-    c.threads = j.value("threads", c.threads);
-    if (j.contains("ars")) {
-      const auto& a = j["ars"];
-      c.ars.num_directions = a.value("num_directions", c.ars.num_directions);
-      c.ars.top_directions = a.value("top_directions", c.ars.top_directions);
-      c.ars.step_size = a.value("step_size", c.ars.step_size);
-      c.ars.noise_std = a.value("noise_std", c.ars.noise_std);
-    }
-    if (j.contains("reward")) c.reward = RewardConfigFromJson(j["reward"]);
-    c.rollout_s = j.value("rollout_s", c.rollout_s);
-    c.vx_min = j.value("vx_min", c.vx_min);
-    c.vx_max = j.value("vx_max", c.vx_max);
-    c.yaw_min = j.value("yaw_min", c.yaw_min);
-    c.yaw_max = j.value("yaw_max", c.yaw_max);
-    c.table_i = j.value("table_i", c.table_i);
-    c.physics_dt_s = j.value("physics_dt_s", c.physics_dt_s);
-    c.decimation = j.value("decimation", c.decimation);
-    c.eval_every = j.value("eval_every", c.eval_every);
-    c.eval_episodes = j.value("eval_episodes", c.eval_episodes);
-    c.checkpoint_every = j.value("checkpoint_every", c.checkpoint_every);
-    c.obs_min_std = j.value("obs_min_std", c.obs_min_std);
-    c.kp_Nm_per_rad = j.value("kp_Nm_per_rad", c.kp_Nm_per_rad);
-    c.kd_Nm_s_per_rad = j.value("kd_Nm_s_per_rad", c.kd_Nm_s_per_rad);
-    c.feedback_scale_rad = j.value("feedback_scale_rad", c.feedback_scale_rad);
-    if (j.contains("tg_scale")) {
-      const auto v = j["tg_scale"].get<std::vector<double>>();
-      if (v.size() != kNumTgParams)
-        throw std::invalid_argument("train config: tg_scale must hold " +
-                                    std::to_string(kNumTgParams) + " values, got " +
-                                    std::to_string(v.size()));
-      std::copy(v.begin(), v.end(), c.tg_scale.begin());
-    }
-  } catch (const nlohmann::json::exception& e) {
-    throw std::invalid_argument(std::string("train config: ") + e.what());
-  }
-  ValidateArsConfig(c.ars);
-  ParseGait(c.gait);
-  if (!(c.rollout_s > 0)) throw std::invalid_argument("train config: rollout_s must be > 0");
-  if (c.iterations < 0) throw std::invalid_argument("train config: iterations must be >= 0");
-  if (c.eval_every < 1 || c.checkpoint_every < 1 || c.eval_episodes < 0)
-    throw std::invalid_argument("train config: eval_every, checkpoint_every >= 1");
-  return c;
-}
 
 int ThetaSize(const sim::RobotModel& model) {
   const int n = model.num_dofs();
@@ -508,98 +370,6 @@ TrainResult Train(const TrainConfig& c, const std::filesystem::path& robots_dir,
   }
   save();
   return res;
-}
-
-EvaluationSummary Evaluate(const sim::RobotModel& model, const TgPolicyParams& params,
-                           double vx_cmd, double yaw_cmd, int episodes, uint64_t seed,
-                           double duration_s, int threads) {
-  const TgPolicy policy(params, model);
-  episode::EpisodeSpec spec;
-  spec.sim.terrain.kind = sim::TerrainKind::kFlat;
-  spec.sim.randomization = sim::RandomizationSpec::PaperTableI();
-  spec.commands.kind = episode::CommandKind::kConstant;
-  spec.commands.vx_m_s = vx_cmd;
-  spec.commands.yaw_rate_rad_s = yaw_cmd;
-  spec.duration_s = duration_s;
-  spec.metrics.expected_gait = ToString(params.gait);
-  std::vector<std::map<std::string, double>> m(episodes);
-  std::vector<bool> survived(episodes);
-  ParallelFor(episodes, threads, [&](int e) {
-    const auto out = episode::RunEpisode(
-        model, policy, spec, sim::DeriveSeed({seed, kEvalStream, 1000 + static_cast<uint64_t>(e)}));
-    m[e] = out.metrics;
-    survived[e] = out.status == sim::EpisodeStatus::kSurvived;
-  });
-  EvaluationSummary s;
-  s.vx_cmd = vx_cmd;
-  s.yaw_cmd = yaw_cmd;
-  s.episodes = episodes;
-  double fs = 0, fm = 0, ys = 0, ym = 0, fe = 0, ye = 0, wr = 0, gm = 0;
-  std::map<std::string, int> votes;
-  for (int e = 0; e < episodes; ++e) {
-    const auto get = [&](const char* k) {
-      const auto it = m[e].find(k);
-      return it == m[e].end() ? NAN : it->second;
-    };
-    const std::string g = metrics::ToString(metrics::GaitTypeFromCode(get("gait_code")));
-    s.gaits.push_back(g);
-    s.patterns.push_back({get("duty_factor_fl"), get("duty_factor_fr"), get("duty_factor_hl"),
-                          get("duty_factor_hr"), get("phase_offset_fr_cycle"),
-                          get("phase_offset_hl_cycle"), get("phase_offset_hr_cycle")});
-    if (!survived[e]) continue;
-    ++s.survived;
-    ++votes[g];
-    fs += get("forward_speed_mean_m_s");
-    fm += get("forward_speed_mae_m_s");
-    ys += get("yaw_rate_mean_rad_s");
-    ym += get("yaw_rate_mae_rad_s");
-    fe += get("forward_speed_error_m_s");
-    ye += get("yaw_rate_error_rad_s");
-    wr += get("waist_angle_rms_rad");
-    gm += get("gait_match");
-  }
-  if (s.survived > 0) {
-    s.forward_speed_error = fe / s.survived;
-    s.yaw_rate_error = ye / s.survived;
-    s.waist_rms = wr / s.survived;
-    s.gait_match = gm / s.survived;
-    s.forward_speed_mean = fs / s.survived;
-    s.forward_speed_mae = fm / s.survived;
-    s.yaw_rate_mean = ys / s.survived;
-    s.yaw_rate_mae = ym / s.survived;
-  }
-  int best = 0;
-  for (const auto& [g, n] : votes)
-    if (n > best) {
-      best = n;
-      s.majority_gait = g;
-    }
-  return s;
-}
-
-void PrintEvaluation(const EvaluationSummary& s, std::ostream& out) {
-  char buf[512];
-  std::snprintf(buf, sizeof buf,
-                "command vx %.2f m/s, yaw %.2f rad/s: survival %d/%d (%.1f %%); forward speed "
-                "mean %.3f m/s (error %.3f, MAE %.3f); yaw rate mean %.3f rad/s "
-                "(error %.3f, MAE %.3f); waist RMS %.3f rad; gait %s, recognised %.0f %%\n",
-                s.vx_cmd, s.yaw_cmd, s.survived, s.episodes,
-                s.episodes ? 100.0 * s.survived / s.episodes : 0.0, s.forward_speed_mean,
-                s.forward_speed_error, s.forward_speed_mae, s.yaw_rate_mean, s.yaw_rate_error,
-                s.yaw_rate_mae, s.waist_rms,
-                s.majority_gait.empty() ? "-" : s.majority_gait.c_str(), 100.0 * s.gait_match);
-  out << buf;
-  out << "  gait per episode:";
-  for (const auto& g : s.gaits) out << " " << g;
-  out << "\n";
-  for (size_t e = 0; e < s.patterns.size() && e < 3; ++e) {
-    const auto& p = s.patterns[e];
-    std::snprintf(buf, sizeof buf,
-                  "  episode %zu: duty FL %.2f FR %.2f HL %.2f HR %.2f; touchdown phase after FL: "
-                  "FR %.2f HL %.2f HR %.2f\n",
-                  e, p[0], p[1], p[2], p[3], p[4], p[5], p[6]);
-    out << buf;
-  }
 }
 
 }  // namespace solobench::train

@@ -36,42 +36,12 @@
 #include "harness/train/ars.h"
 #include "harness/train/reward.h"
 #include "harness/train/tg_policy.h"
+#include "harness/train/train_config.h"
 
 namespace solobench::train {
 
 inline constexpr uint64_t kCommandStream = 0x636d64;  // "cmd"
 inline constexpr uint64_t kEvalStream = 0x6576616c;   // "eval"
-inline constexpr int kNumTgParams = 11;
-
-struct TrainConfig {
-  std::string robot = "solo8";
-  std::string gait = "trot";
-  std::string variant = "default";
-  uint64_t seed = 1;
-  int iterations = 300;
-  int threads = 0;  // 0: hardware concurrency (not part of the result)
-  ArsConfig ars{8, 4, 0.02, 0.03};
-  RewardConfig reward;
-  double rollout_s = 5.0;
-  double vx_min = 0.0, vx_max = 1.0;     // Table I
-  double yaw_min = -0.5, yaw_max = 0.5;  // Table I
-  bool table_i = true;                   // sim::RandomizationSpec::PaperTableI()
-  double physics_dt_s = 0.001;
-  int decimation = 20;
-  int eval_every = 10;
-  int eval_episodes = 4;
-  int checkpoint_every = 10;
-  double obs_min_std = 0.01;
-  double kp_Nm_per_rad = 20, kd_Nm_s_per_rad = 0.5;
-  double feedback_scale_rad = 0.3;
-  // Per-unit scales of the TG entries of θ (Hz, rad, rad per m/s, rad, rad per rad/s, rad,
-  // rad/s per rad, rad per m/s, rad per m, rad per rad/s, 1).
-  std::array<double, kNumTgParams> tg_scale{1.0, 0.2, 0.3, 0.3, 0.3, 0.2, 1.0, 0.1, 0.3, 0.5, 0.2};
-};
-nlohmann::ordered_json TrainConfigToJson(const TrainConfig& c);
-// Keys missing from `j` keep the defaults; unknown keys throw std::invalid_argument.
-TrainConfig TrainConfigFromJson(const nlohmann::ordered_json& j);
-
 // θ ↔ policy parameters (normalizer from `stat`).
 TgPolicyParams ParamsFromTheta(const TrainConfig& c, const sim::RobotModel& model,
                                const Eigen::VectorXd& theta, const Eigen::VectorXd& mean,
@@ -111,25 +81,5 @@ struct TrainResult {
 TrainResult Train(const TrainConfig& config, const std::filesystem::path& robots_dir,
                   const std::filesystem::path& out_dir, bool resume, std::ostream* progress,
                   const std::atomic<bool>* cancel = nullptr);
-
-// Held-out evaluation through episode::RunEpisode: Table I randomization, flat ground, the
-// given constant command, `episodes` seeds DeriveSeed({seed, kEvalStream, 1000 + e}).
-struct EvaluationSummary {
-  double vx_cmd = 0, yaw_cmd = 0;
-  int episodes = 0, survived = 0;
-  double forward_speed_mean = NAN, forward_speed_mae = NAN;  // over surviving episodes
-  double yaw_rate_mean = NAN, yaw_rate_mae = NAN;
-  // Means over surviving episodes of each episode's |window mean − command| (the competence
-  // errors), of the waist angle RMS (NaN without a waist), and of gait_match.
-  double forward_speed_error = NAN, yaw_rate_error = NAN, waist_rms = NAN, gait_match = NAN;
-  std::vector<std::string> gaits;  // AnalyzeGait label per episode
-  // Per episode: duty factors FL FR HL HR, then touchdown phase offsets FR HL HR (cycles).
-  std::vector<std::array<double, 7>> patterns;
-  std::string majority_gait;
-};
-EvaluationSummary Evaluate(const sim::RobotModel& model, const TgPolicyParams& params,
-                           double vx_cmd, double yaw_cmd, int episodes, uint64_t seed,
-                           double duration_s, int threads);
-void PrintEvaluation(const EvaluationSummary& s, std::ostream& out);
 
 }  // namespace solobench::train

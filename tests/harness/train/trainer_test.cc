@@ -63,15 +63,5 @@ TEST(Trainer, ResumeFromACheckpointEqualsAnUninterruptedRun) {
   EXPECT_THROW(Train(c, kRobots, dir, true, nullptr), std::invalid_argument);
 }
 
-TEST(Trainer, ConfigRoundTripAndUnknownKeys) {
-  TrainConfig c = Tiny();
-  c.reward.w_slip = 0.7;
-  const auto j = TrainConfigToJson(c);
-  EXPECT_EQ(TrainConfigToJson(TrainConfigFromJson(j)), j);
-  auto bad = j;
-  bad["nope"] = 1;
-  EXPECT_THROW(TrainConfigFromJson(bad), std::invalid_argument);
-}
-
 }  // namespace
 }  // namespace solobench::train

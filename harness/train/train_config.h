@@ -1,0 +1,49 @@
+// The training configuration of `solobench train`: every hyperparameter of one run, as written
+// to the run's config.json and read back from --config. Only robot, gait, seed, iterations and
+// threads have command-line flags; everything else is set here, so a shipped policy's config.json
+// alone reproduces it (threads do not change the result).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "harness/train/ars.h"
+#include "harness/train/reward.h"
+
+namespace solobench::train {
+
+inline constexpr int kNumTgParams = 11;
+
+struct TrainConfig {
+  std::string robot = "solo8";
+  std::string gait = "trot";
+  std::string variant = "default";
+  uint64_t seed = 1;
+  int iterations = 300;
+  int threads = 0;  // 0: hardware concurrency (not part of the result)
+  ArsConfig ars{8, 4, 0.02, 0.03};
+  RewardConfig reward;
+  double rollout_s = 5.0;
+  double vx_min = 0.0, vx_max = 1.0;     // Table I
+  double yaw_min = -0.5, yaw_max = 0.5;  // Table I
+  bool table_i = true;                   // sim::RandomizationSpec::PaperTableI()
+  double physics_dt_s = 0.001;
+  int decimation = 20;
+  int eval_every = 10;
+  int eval_episodes = 4;
+  int checkpoint_every = 10;
+  double obs_min_std = 0.01;
+  double kp_Nm_per_rad = 20, kd_Nm_s_per_rad = 0.5;
+  double feedback_scale_rad = 0.3;
+  // Per-unit scales of the TG entries of θ (Hz, rad, rad per m/s, rad, rad per rad/s, rad,
+  // rad/s per rad, rad per m/s, rad per m, rad per rad/s, 1).
+  std::array<double, kNumTgParams> tg_scale{1.0, 0.2, 0.3, 0.3, 0.3, 0.2, 1.0, 0.1, 0.3, 0.5, 0.2};
+};
+nlohmann::ordered_json TrainConfigToJson(const TrainConfig& c);
+// Keys missing from `j` keep the defaults; unknown keys throw std::invalid_argument.
+TrainConfig TrainConfigFromJson(const nlohmann::ordered_json& j);
+
+}  // namespace solobench::train

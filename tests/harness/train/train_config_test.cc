@@ -1,0 +1,56 @@
+#include "harness/train/train_config.h"
+
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+#include <string>
+
+namespace solobench::train {
+namespace {
+
+TEST(TrainConfig, RoundTripAndUnknownKeys) {
+  TrainConfig c;
+  c.robot = "solo9";
+  c.seed = 11;
+  c.reward.w_slip = 0.7;
+  c.tg_scale[10] = 0.25;
+  const auto j = TrainConfigToJson(c);
+  EXPECT_EQ(TrainConfigToJson(TrainConfigFromJson(j)), j);
+  auto bad = j;
+  bad["nope"] = 1;
+  EXPECT_THROW(TrainConfigFromJson(bad), std::invalid_argument);
+}
+
+TEST(TrainConfig, MissingKeysKeepTheDefaults) {
+  const TrainConfig c = TrainConfigFromJson({{"robot", "solo12"}});
+  EXPECT_EQ(c.robot, "solo12");
+  EXPECT_EQ(TrainConfigToJson(c).at("ars"), TrainConfigToJson(TrainConfig{}).at("ars"));
+}
+
+// A config written before the TG grew its loops has 6 scales: a clear error, not a silent pad.
+TEST(TrainConfig, TgScaleMustHoldOneValuePerTgParameter) {
+  auto j = TrainConfigToJson(TrainConfig{});
+  j["tg_scale"] = {3.0, 0.6, 0.9, 0.9, 0.9, 0.6};
+  try {
+    TrainConfigFromJson(j);
+    FAIL() << "accepted 6 scales";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("tg_scale must hold 11 values, got 6"), std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(TrainConfig, BadValuesAreRejected) {
+  for (const auto& [key, value] : {std::pair<const char*, nlohmann::ordered_json>{"gait", "gallop"},
+                                   {"rollout_s", 0.0},
+                                   {"iterations", -1},
+                                   {"eval_every", 0},
+                                   {"robot", 5}}) {
+    auto j = TrainConfigToJson(TrainConfig{});
+    j[key] = value;
+    EXPECT_ANY_THROW(TrainConfigFromJson(j)) << key;
+  }
+}
+
+}  // namespace
+}  // namespace solobench::train
