@@ -69,7 +69,8 @@ class OnnxModel {
   void Evaluate(Workspace& ws, const double* obs, double* actions) const;
   void Evaluate(Workspace& ws, const Eigen::VectorXd& obs, Eigen::VectorXd* actions) const;
 
-  // Planned runtime operation (public so the planner in onnx_model.cc can build it).
+  // Planned runtime operation, defined in the internal onnx_graph.h (public so that the planner
+  // and the evaluator there can name it).
   struct Step;
   ~OnnxModel();
   OnnxModel();

@@ -1,0 +1,120 @@
+// Internal to solobench_policy, not part of its API (see onnx_graph.h): OnnxPlanner, which turns
+// an onnx::ModelProto into OnnxModel's constants, slots and steps, and makes every load-time check
+// (opset, the one runtime input and its width, tensor data, supported operators, tensors that
+// exist, shapes that broadcast, multiply or reshape). onnx_planner.cc does the graph-level work
+// and the dispatch on the operator; onnx_planner_ops.cc plans each operator.
+//
+// Shapes are ONNX dims, outermost first; [] is a scalar. The batch dimension of the input is
+// fixed to 1 (one observation at a time), so every shape is known at load.
+#pragma once
+
+#include <onnx/onnx_pb.h>
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "harness/policy/onnx_graph.h"
+#include "harness/policy/onnx_model.h"
+
+namespace solobench::policy {
+
+namespace onnx_graph {
+
+using Shape = std::vector<int64_t>;
+
+inline int64_t NumElements(const Shape& s) {
+  int64_t n = 1;
+  for (int64_t d : s) n *= d;
+  return n;
+}
+
+inline std::string ShapeText(const Shape& s) {
+  std::string out = "[";
+  for (size_t i = 0; i < s.size(); ++i) out += (i ? ", " : "") + std::to_string(s[i]);
+  return out + "]";
+}
+
+// A tensor while planning: its shape and where its data lives.
+struct Value {
+  Shape shape;
+  int slot = -1;      // runtime
+  int constant = -1;  // known at load
+  bool is_constant() const { return constant >= 0; }
+};
+
+}  // namespace onnx_graph
+
+// Turns the graph into steps; one per Load.
+class OnnxPlanner {
+ public:
+  OnnxPlanner(OnnxModel& m, std::string file) : m_(m), file_(std::move(file)) {}
+
+  [[noreturn]] void Fail(const std::string& what) const {
+    throw std::runtime_error(file_ + ": " + what);
+  }
+
+  void Plan(const onnx::ModelProto& model, int input_width);
+
+ private:
+  int AddConstant(Eigen::VectorXd data);
+  int AddSlot(int64_t size);
+  Eigen::VectorXd ReadTensor(const onnx::TensorProto& t, const std::string& what) const;
+  void Input(const onnx::GraphProto& g, int input_width);
+  const onnx_graph::Value& Get(const std::string& name, const std::string& who) const;
+
+  // ----- one node -----
+
+  struct NodeContext {
+    const onnx::NodeProto& node;
+    std::string who;                           // "node 'fc1' (Gemm)"
+    std::vector<const onnx_graph::Value*> in;  // nullptr for an omitted optional input
+  };
+
+  const onnx::AttributeProto* Attr(const NodeContext& c, const std::string& name) const;
+  double FloatAttr(const NodeContext& c, const std::string& name, double fallback) const;
+  int64_t IntAttr(const NodeContext& c, const std::string& name, int64_t fallback) const;
+
+  const onnx_graph::Value& In(const NodeContext& c, size_t i) const;
+  // A constant input's values (axes, shape, bounds).
+  const Eigen::VectorXd& ConstIn(const NodeContext& c, size_t i, const std::string& what) const;
+  std::vector<int64_t> Axes(const NodeContext& c, int64_t rank, bool from_input) const;
+
+  // Binds `name` to a value with `shape` produced by `step` (folded when all inputs are constant).
+  void Emit(const NodeContext& c, OnnxModel::Step step, const onnx_graph::Shape& shape,
+            const std::string& detail);
+  // Binds the node's output to `v` without computing anything (reshapes, Identity, Constant).
+  void Bind(const NodeContext& c, const onnx_graph::Value& v, const std::string& detail,
+            bool folded);
+  void Alias(const NodeContext& c, const onnx_graph::Value& from, const onnx_graph::Shape& shape);
+
+  void Node(const onnx::NodeProto& node, int index);
+  static std::string Num(double x);
+
+  // ----- one operator each (onnx_planner_ops.cc) -----
+
+  void Gemm(const NodeContext& c);
+  void MatMul(const NodeContext& c);
+  void Binary(const NodeContext& c, onnx_graph::BinaryOp op);
+  // Numpy broadcasting of c.in[0] and c.in[1]; `unidirectional`: the output keeps A's shape.
+  void BinaryStep(const NodeContext& c, onnx_graph::BinaryOp op, const std::string& detail,
+                  bool unidirectional);
+  void Unary(const NodeContext& c, onnx_graph::UnaryOp op, double alpha, const std::string& detail);
+  void Clip(const NodeContext& c);
+  void Constant(const NodeContext& c);
+  void Flatten(const NodeContext& c);
+  void Reshape(const NodeContext& c);
+  void Concat(const NodeContext& c);
+  void Unsqueeze(const NodeContext& c);
+  void Squeeze(const NodeContext& c);
+
+  OnnxModel& m_;
+  std::string file_;
+  std::map<std::string, onnx_graph::Value> values_;
+};
+
+}  // namespace solobench::policy

@@ -1,0 +1,299 @@
+// The per-operator half of OnnxPlanner (onnx_planner.h): each supported operator's attributes,
+// shape checks and inferred output shape, and the step (or alias) it becomes.
+#include "harness/policy/onnx_planner.h"
+
+#include <onnx/onnx_pb.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "harness/policy/onnx_graph.h"
+
+namespace solobench::policy {
+
+using onnx_graph::BinaryOp;
+using onnx_graph::Broadcast;
+using onnx_graph::Kind;
+using onnx_graph::NumElements;
+using onnx_graph::Shape;
+using onnx_graph::ShapeText;
+using onnx_graph::UnaryOp;
+using onnx_graph::Value;
+
+void OnnxPlanner::Gemm(const NodeContext& c) {
+  const Value& a = In(c, 0);
+  const Value& b = In(c, 1);
+  OnnxModel::Step s;
+  s.kind = Kind::kMatMul;
+  s.trans_a = IntAttr(c, "transA", 0) != 0;
+  s.trans_b = IntAttr(c, "transB", 0) != 0;
+  s.alpha = FloatAttr(c, "alpha", 1.0);
+  const double beta = FloatAttr(c, "beta", 1.0);
+  if (a.shape.size() != 2 || b.shape.size() != 2)
+    Fail(c.who + ": expected A and B of rank 2, got " + ShapeText(a.shape) + " and " +
+         ShapeText(b.shape));
+  s.m = a.shape[s.trans_a ? 1 : 0];
+  s.k = a.shape[s.trans_a ? 0 : 1];
+  s.n = b.shape[s.trans_b ? 0 : 1];
+  if (b.shape[s.trans_b ? 1 : 0] != s.k)
+    Fail(c.who + ": A " + ShapeText(a.shape) + (s.trans_a ? "ᵀ" : "") + " and B " +
+         ShapeText(b.shape) + (s.trans_b ? "ᵀ" : "") + " do not multiply");
+  std::string detail = std::to_string(s.k) + " -> " + std::to_string(s.n);
+  if (s.alpha != 1) detail += ", alpha=" + Num(s.alpha);
+  if (beta != 1) detail += ", beta=" + Num(beta);
+  const Shape shape{s.m, s.n};
+  const Value* bias = c.in.size() > 2 ? c.in[2] : nullptr;
+  if (!bias || beta == 0) {
+    NodeContext product{c.node, c.who, {&a, &b}};
+    return Emit(product, s, shape, detail);
+  }
+  // Y = product + beta · C, C broadcast to [m, n]: two steps under the node's output name.
+  NodeContext product{c.node, c.who, {&a, &b}};
+  Emit(product, s, shape, detail);
+  m_.layers_.pop_back();
+  const Value product_value = values_[c.node.output(0)];
+  Value scaled_bias = *bias;
+  if (beta != 1) {
+    if (!bias->is_constant()) Fail(c.who + ": beta != 1 with a runtime C is not supported");
+    scaled_bias.constant = AddConstant(beta * m_.constants_[bias->constant]);
+  }
+  NodeContext add{c.node, c.who, {&product_value, &scaled_bias}};
+  BinaryStep(add, BinaryOp::kAdd, detail, /*unidirectional=*/true);
+}
+
+void OnnxPlanner::MatMul(const NodeContext& c) {
+  const Value& a = In(c, 0);
+  const Value& b = In(c, 1);
+  if (a.shape.empty() || b.shape.empty() || b.shape.size() > 2)
+    Fail(c.who + ": expected A of rank >= 1 and B of rank 1 or 2, got " + ShapeText(a.shape) +
+         " and " + ShapeText(b.shape));
+  OnnxModel::Step s;
+  s.kind = Kind::kMatMul;
+  s.k = a.shape.back();
+  s.m = NumElements(a.shape) / std::max<int64_t>(s.k, 1);
+  s.n = b.shape.size() == 2 ? b.shape[1] : 1;
+  if (b.shape[0] != s.k)
+    Fail(c.who + ": A " + ShapeText(a.shape) + " and B " + ShapeText(b.shape) + " do not multiply");
+  Shape shape(a.shape.begin(), a.shape.end() - 1);
+  if (b.shape.size() == 2) shape.push_back(s.n);
+  Emit(c, s, shape, std::to_string(s.k) + " -> " + std::to_string(s.n));
+}
+
+void OnnxPlanner::Binary(const NodeContext& c, BinaryOp op) {
+  const Value& a = In(c, 0);
+  const Value& b = In(c, 1);
+  std::string detail;
+  if (a.is_constant() != b.is_constant())
+    detail = "constant " + ShapeText(a.is_constant() ? a.shape : b.shape);
+  BinaryStep(c, op, detail, false);
+}
+
+void OnnxPlanner::BinaryStep(const NodeContext& c, BinaryOp op, const std::string& detail,
+                             bool unidirectional) {
+  const Shape& sa = In(c, 0).shape;
+  const Shape& sb = In(c, 1).shape;
+  const size_t rank = std::max(sa.size(), sb.size());
+  Shape out(rank), pa(rank, 1), pb(rank, 1);  // padded on the left
+  std::copy(sa.begin(), sa.end(), pa.begin() + (rank - sa.size()));
+  std::copy(sb.begin(), sb.end(), pb.begin() + (rank - sb.size()));
+  for (size_t d = 0; d < rank; ++d) {
+    if (pa[d] != pb[d] && pa[d] != 1 && pb[d] != 1)
+      Fail(c.who + ": shapes " + ShapeText(sa) + " and " + ShapeText(sb) + " do not broadcast");
+    out[d] = pa[d] == 1 ? pb[d] : pa[d];
+  }
+  if (unidirectional && out != pa)
+    Fail(c.who + ": C " + ShapeText(sb) + " does not broadcast to " + ShapeText(sa));
+  OnnxModel::Step s;
+  s.kind = Kind::kBinary;
+  s.binary = op;
+  const int64_t na = NumElements(sa), nb = NumElements(sb), n = NumElements(out);
+  if (na == n && nb == n) {
+    s.broadcast = Broadcast::kSame;
+  } else if (na == 1 && nb == n) {
+    s.broadcast = Broadcast::kAScalar;
+    s.a_full = false;
+  } else if (nb == 1 && na == n) {
+    s.broadcast = Broadcast::kBScalar;
+    s.b_full = false;
+  } else {
+    // general case: element index of each operand per output element
+    s.broadcast = Broadcast::kIndexed;
+    s.index_a.resize(n);
+    s.index_b.resize(n);
+    std::vector<int64_t> idx(rank, 0);
+    for (int64_t i = 0; i < n; ++i) {
+      int64_t ia = 0, ib = 0;
+      for (size_t d = 0; d < rank; ++d) {
+        ia = ia * pa[d] + (pa[d] == 1 ? 0 : idx[d]);
+        ib = ib * pb[d] + (pb[d] == 1 ? 0 : idx[d]);
+      }
+      s.index_a[i] = static_cast<int>(ia);
+      s.index_b[i] = static_cast<int>(ib);
+      for (size_t d = rank; d-- > 0;) {
+        if (++idx[d] < out[d]) break;
+        idx[d] = 0;
+      }
+    }
+  }
+  Emit(c, s, out, detail);
+}
+
+void OnnxPlanner::Unary(const NodeContext& c, UnaryOp op, double alpha, const std::string& detail) {
+  OnnxModel::Step s;
+  s.kind = Kind::kUnary;
+  s.unary = op;
+  s.alpha = alpha;
+  const Value& x = In(c, 0);
+  NodeContext one{c.node, c.who, {&x}};
+  Emit(one, s, x.shape, detail);
+}
+
+void OnnxPlanner::Clip(const NodeContext& c) {
+  OnnxModel::Step s;
+  s.kind = Kind::kUnary;
+  s.unary = UnaryOp::kClip;
+  if (m_.opset_ < 11) {
+    s.lo = FloatAttr(c, "min", -std::numeric_limits<float>::max());
+    s.hi = FloatAttr(c, "max", std::numeric_limits<float>::max());
+  } else {
+    auto bound = [&](size_t i, const char* what, double fallback) {
+      if (i >= c.in.size() || !c.in[i]) return fallback;
+      const Eigen::VectorXd& v = ConstIn(c, i, what);
+      if (v.size() != 1) Fail(c.who + ": " + what + " must be a scalar");
+      return v[0];
+    };
+    s.lo = bound(1, "min", -INFINITY);
+    s.hi = bound(2, "max", INFINITY);
+  }
+  const Value& x = In(c, 0);
+  NodeContext one{c.node, c.who, {&x}};
+  Emit(one, s, x.shape, "[" + Num(s.lo) + ", " + Num(s.hi) + "]");
+}
+
+void OnnxPlanner::Constant(const NodeContext& c) {
+  Value v;
+  if (const auto* a = Attr(c, "value")) {
+    v.shape.assign(a->t().dims().begin(), a->t().dims().end());
+    v.constant = AddConstant(ReadTensor(a->t(), c.who));
+  } else if (const auto* a = Attr(c, "value_float")) {
+    v.constant = AddConstant(Eigen::VectorXd::Constant(1, a->f()));
+  } else if (const auto* a = Attr(c, "value_int")) {
+    v.constant = AddConstant(Eigen::VectorXd::Constant(1, static_cast<double>(a->i())));
+  } else if (const auto* a = Attr(c, "value_floats")) {
+    v.shape = {a->floats_size()};
+    Eigen::VectorXd d(a->floats_size());
+    for (int i = 0; i < d.size(); ++i) d[i] = a->floats(i);
+    v.constant = AddConstant(d);
+  } else if (const auto* a = Attr(c, "value_ints")) {
+    v.shape = {a->ints_size()};
+    Eigen::VectorXd d(a->ints_size());
+    for (int i = 0; i < d.size(); ++i) d[i] = static_cast<double>(a->ints(i));
+    v.constant = AddConstant(d);
+  } else {
+    Fail(c.who + ": expected a value, value_float(s) or value_int(s) attribute");
+  }
+  Bind(c, v, "", true);
+}
+
+void OnnxPlanner::Flatten(const NodeContext& c) {
+  const Value& x = In(c, 0);
+  const int64_t rank = static_cast<int64_t>(x.shape.size());
+  int64_t axis = IntAttr(c, "axis", 1);
+  if (axis < -rank || axis > rank) Fail(c.who + ": axis out of range");
+  if (axis < 0) axis += rank;
+  int64_t outer = 1;
+  for (int64_t d = 0; d < axis; ++d) outer *= x.shape[d];
+  Alias(c, x, {outer, NumElements(x.shape) / std::max<int64_t>(outer, 1)});
+}
+
+void OnnxPlanner::Reshape(const NodeContext& c) {
+  const Value& x = In(c, 0);
+  const Eigen::VectorXd& target = ConstIn(c, 1, "shape");
+  const bool allow_zero = IntAttr(c, "allowzero", 0) != 0;
+  Shape shape;
+  int infer = -1;
+  int64_t known = 1;
+  for (int i = 0; i < target.size(); ++i) {
+    int64_t d = static_cast<int64_t>(target[i]);
+    if (d == 0 && !allow_zero) {
+      if (i >= static_cast<int>(x.shape.size())) Fail(c.who + ": 0 copies a missing dimension");
+      d = x.shape[i];
+    }
+    if (d == -1) {
+      if (infer >= 0) Fail(c.who + ": more than one -1 in the shape");
+      infer = i;
+    } else if (d < 0) {
+      Fail(c.who + ": negative dimension " + std::to_string(d));
+    } else {
+      known *= d;
+    }
+    shape.push_back(d);
+  }
+  if (infer >= 0) shape[infer] = known ? NumElements(x.shape) / known : 0;
+  Alias(c, x, shape);
+}
+
+void OnnxPlanner::Concat(const NodeContext& c) {
+  if (c.in.empty()) Fail(c.who + ": no inputs");
+  const Shape& first = In(c, 0).shape;
+  const int64_t rank = static_cast<int64_t>(first.size());
+  int64_t axis = IntAttr(c, "axis", 0);
+  if (axis < -rank || axis >= rank) Fail(c.who + ": axis out of range");
+  if (axis < 0) axis += rank;
+  OnnxModel::Step s;
+  s.kind = Kind::kConcat;
+  Shape out = first;
+  out[axis] = 0;
+  for (size_t i = 0; i < c.in.size(); ++i) {
+    const Shape& si = In(c, i).shape;
+    bool ok = static_cast<int64_t>(si.size()) == rank;
+    for (int64_t d = 0; ok && d < rank; ++d) ok = d == axis || si[d] == first[d];
+    if (!ok)
+      Fail(c.who + ": input shapes " + ShapeText(first) + " and " + ShapeText(si) +
+           " do not concatenate on axis " + std::to_string(axis));
+    out[axis] += si[axis];
+    int64_t chunk = 1;
+    for (int64_t d = axis; d < rank; ++d) chunk *= si[d];
+    s.chunk.push_back(chunk);
+  }
+  for (int64_t d = 0; d < axis; ++d) s.outer *= first[d];
+  Emit(c, s, out, "axis=" + std::to_string(axis));
+}
+
+void OnnxPlanner::Unsqueeze(const NodeContext& c) {
+  const Value& x = In(c, 0);
+  const int64_t rank = static_cast<int64_t>(x.shape.size());
+  const bool from_input = m_.opset_ >= 13;
+  int64_t count = 0;
+  if (from_input && c.in.size() > 1 && c.in[1]) count = ConstIn(c, 1, "axes").size();
+  if (!from_input && Attr(c, "axes")) count = Attr(c, "axes")->ints_size();
+  const std::vector<int64_t> axes = Axes(c, rank + count, from_input);
+  std::set<int64_t> at(axes.begin(), axes.end());
+  if (at.size() != axes.size() || axes.empty()) Fail(c.who + ": expected distinct axes");
+  Shape shape;
+  size_t next = 0;
+  for (int64_t d = 0; d < rank + static_cast<int64_t>(axes.size()); ++d)
+    shape.push_back(at.count(d) ? 1 : x.shape[next++]);
+  Alias(c, x, shape);
+}
+
+void OnnxPlanner::Squeeze(const NodeContext& c) {
+  const Value& x = In(c, 0);
+  const int64_t rank = static_cast<int64_t>(x.shape.size());
+  std::vector<int64_t> axes = Axes(c, rank, m_.opset_ >= 13);
+  std::set<int64_t> at(axes.begin(), axes.end());
+  Shape shape;
+  for (int64_t d = 0; d < rank; ++d) {
+    const bool drop = axes.empty() ? x.shape[d] == 1 : at.count(d) > 0;
+    if (drop && x.shape[d] != 1)
+      Fail(c.who + ": cannot squeeze axis " + std::to_string(d) + " of " + ShapeText(x.shape));
+    if (!drop) shape.push_back(x.shape[d]);
+  }
+  Alias(c, x, shape);
+}
+
+}  // namespace solobench::policy
