@@ -81,8 +81,11 @@ TgPolicyParams DefaultTgParams(const sim::RobotModel& model, Gait gait) {
   p.tg.speed_ki = 0.3;
   p.tg.odometry_scale = 0.85;
   if (gait == Gait::kCrawl) {
-    p.tg.frequency_hz = 1.2;
-    p.tg.crouch_rad = 0.3;
+    // A 1.2 Hz crawl could not reach 0.6 m/s (0.07 m/s in open-loop trials on solo9 under
+    // Table I, the speed loop saturated); at 2 Hz with a higher swing it made 0.35 m/s.
+    p.tg.frequency_hz = 2.0;
+    p.tg.crouch_rad = 0.2;
+    p.tg.lift_rad = 0.5;
     p.tg.stride_per_mps = 0.35;
   } else if (gait == Gait::kLeap) {
     p.tg.frequency_hz = 2.5;
