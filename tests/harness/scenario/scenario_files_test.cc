@@ -104,8 +104,8 @@ TEST(ScenarioFilesTest, CompetenceCoversEveryShippedPolicy) {
   EXPECT_EQ(ExpandSweep(loaded).size(), 2u);  // turning and straight
   for (const char* robot : {"solo8", "solo9", "solo12"})
     for (const char* gait : {"trot", "leap", "crawl"})
-      EXPECT_TRUE(fs::exists(fs::path(SOLOBENCH_SOURCE_DIR) / "robots" / robot / "policies" /
-                             gait / "config.json"))
+      EXPECT_TRUE(fs::exists(fs::path(SOLOBENCH_SOURCE_DIR) / "robots" / robot / "policies" / gait /
+                             "config.json"))
           << robot << " " << gait;
 }
 
