@@ -6,6 +6,7 @@
 #include <cctype>
 #include <cstdio>
 #include <ctime>
+#include <filesystem>
 #include <string_view>
 
 namespace solobench::reports {
@@ -56,9 +57,12 @@ std::string GitCommit(const std::string& source_dir) {
   return ok && !out.empty() ? out : "unknown";
 }
 
-bool GitDirty(const std::string& source_dir) {
+bool GitDirty(const std::string& source_dir, const std::string& exclude) {
   bool ok = false;
-  const std::string out = Git(source_dir, "status --porcelain --untracked-files=no", ok);
+  std::string args = "status --porcelain --untracked-files=no";
+  if (!exclude.empty())
+    args += " -- . " + ShellQuote(":(exclude)" + std::filesystem::absolute(exclude).string());
+  const std::string out = Git(source_dir, args, ok);
   return ok && !out.empty();
 }
 

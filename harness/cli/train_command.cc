@@ -66,7 +66,8 @@ int Train(const TrainCliOptions& o, const GlobalOptions& global, const std::stri
             << c.iterations << " iterations of " << 2 * c.ars.num_directions << " rollouts of "
             << c.rollout_s << " s, into " << out.string() << "\n"
             << std::flush;
-  const reports::RunContext ctx = reports::CollectProvenance(SOLOBENCH_SOURCE_DIR, {});
+  reports::RunContext ctx = reports::CollectProvenance(SOLOBENCH_SOURCE_DIR, {});
+  if (ctx.git_commit != "unknown") ctx.git_dirty = reports::GitDirty(SOLOBENCH_SOURCE_DIR, out);
   g_train_interrupted = false;
   auto old = std::signal(SIGINT, OnTrainSigint);
   const auto t0 = std::chrono::steady_clock::now();

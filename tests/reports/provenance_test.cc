@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
 
 namespace solobench::reports {
@@ -21,6 +22,26 @@ TEST(Provenance, UnknownOutsideARepository) {
   EXPECT_FALSE(GitDirty("/nonexistent/solobench"));
   // a directory name a shell would mangle is passed through intact, and still fails cleanly
   EXPECT_EQ(GitCommit("/nonexistent/it's $(here)"), "unknown");
+}
+
+// A scratch repository: one committed file at the top, one in out/; editing only out/'s
+// file is clean when out/ is excluded, editing the top one is not.
+TEST(Provenance, DirtyLeavesOutTheExcludedFolder) {
+  const auto dir = std::filesystem::path(::testing::TempDir()) / "provenance_dirty";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir / "out");
+  const std::string q = "'" + dir.string() + "'";
+  const std::string setup = "cd " + q +
+                            " && git init -q && echo a > top.txt && echo b > out/policy.json"
+                            " && git add -A && git -c user.name=t -c user.email=t@t commit -qm x";
+  if (std::system(setup.c_str()) != 0) GTEST_SKIP() << "git is not available";
+  EXPECT_FALSE(GitDirty(dir.string()));
+  ASSERT_EQ(std::system(("echo c > " + q + "/out/policy.json").c_str()), 0);
+  EXPECT_TRUE(GitDirty(dir.string()));
+  EXPECT_FALSE(GitDirty(dir.string(), (dir / "out").string()));
+  ASSERT_EQ(std::system(("echo d > " + q + "/top.txt").c_str()), 0);
+  EXPECT_TRUE(GitDirty(dir.string(), (dir / "out").string()));
+  std::filesystem::remove_all(dir);
 }
 
 TEST(Provenance, FormatUtcIsIso8601) {
