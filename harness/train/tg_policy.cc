@@ -212,8 +212,7 @@ double HeadingOf(const Eigen::Quaterniond& q_WR) {
   return std::atan2(x.y(), x.x());
 }
 
-TgPolicy::TgPolicy(TgPolicyParams params, const sim::RobotModel& model)
-    : p_(std::move(params)), model_(model) {
+TgPolicy::TgPolicy(TgPolicyParams params, const sim::RobotModel& model) : p_(std::move(params)) {
   n_ = model.num_dofs();
   if (p_.robot != model.spec.name)
     throw std::invalid_argument("tg policy for robot " + p_.robot + ", not " + model.spec.name);
@@ -238,11 +237,28 @@ TgPolicy::TgPolicy(TgPolicyParams params, const sim::RobotModel& model)
     if (legs_[k].hfe < 0 || legs_[k].kfe < 0)
       throw std::invalid_argument("tg policy: robot lacks " + leg + "_HFE / " + leg + "_KFE");
     legs_[k].knee_sign = default_q_[legs_[k].kfe] >= 0 ? 1.0 : -1.0;
-    foot_link_[k] = model.LinkIndex(leg + "_FOOT");
-    for (size_t f = 0; f < model.spec.feet.size() && foot_link_[k] < 0; ++f)
-      if (model.spec.feet[f].link.rfind(leg, 0) == 0) foot_link_[k] = model.foot_links[f];
-    if (foot_link_[k] < 0) throw std::invalid_argument("tg policy: robot lacks a foot for " + leg);
+    int foot = model.LinkIndex(leg + "_FOOT");
+    for (size_t f = 0; f < model.spec.feet.size() && foot < 0; ++f)
+      if (model.spec.feet[f].link.rfind(leg, 0) == 0) foot = model.foot_links[f];
+    if (foot < 0) throw std::invalid_argument("tg policy: robot lacks a foot for " + leg);
+    for (int l = foot; model.links[l].parent >= 0; l = model.links[l].parent) {
+      const sim::LinkModel& link = model.links[l];
+      ChainLink c{link.X_PL_zero, link.axis_L, link.joint_type == sim::JointType::kRevolute, -1};
+      for (int j = 0; j < n_; ++j)
+        if (model.joints[j].link == l) c.joint = j;
+      foot_chain_[k].insert(foot_chain_[k].begin(), c);
+    }
   }
+}
+
+Eigen::Vector3d TgPolicy::FootInRoot(int k, const Eigen::VectorXd& q) const {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  for (const ChainLink& c : foot_chain_[k]) {
+    Eigen::Isometry3d X_PL = c.X_PL_zero;
+    if (c.revolute) X_PL.rotate(Eigen::AngleAxisd(c.joint >= 0 ? q[c.joint] : 0.0, c.axis_L));
+    X = X * X_PL;
+  }
+  return X.translation();
 }
 
 double TgPolicy::OdometrySpeed(const Eigen::VectorXd& q, const Eigen::VectorXd& dq,
@@ -250,14 +266,12 @@ double TgPolicy::OdometrySpeed(const Eigen::VectorXd& q, const Eigen::VectorXd& 
   // Foot velocity relative to the root by a forward difference of the kinematics along dq;
   // a planted foot moves backwards under the root as fast as the root moves forwards.
   constexpr double kEps = 1e-3;  // s
-  const auto X0 = model_.LinkPoses(Eigen::Isometry3d::Identity(), q);
-  const auto X1 = model_.LinkPoses(Eigen::Isometry3d::Identity(), q + kEps * dq);
+  const Eigen::VectorXd q1 = q + kEps * dq;
   double sum = 0;
   int count = 0;
   for (int k = 0; k < 4; ++k) {
     if (!stance[k]) continue;
-    const int l = foot_link_[k];
-    sum -= (X1[l].translation().x() - X0[l].translation().x()) / kEps;
+    sum -= (FootInRoot(k, q1).x() - FootInRoot(k, q).x()) / kEps;
     ++count;
   }
   return count > 0 ? sum / count : std::numeric_limits<double>::quiet_NaN();

@@ -182,9 +182,18 @@ class TgPolicy : public episode::Policy {
   int n_ = 0;
   int waist_ = -1;
   std::array<Leg, 4> legs_;
-  std::array<int, 4> foot_link_{-1, -1, -1, -1};  // per leg, index into model_.links
+  // One link of the chain from the root to a foot, as RobotModel::LinkPoses poses it.
+  struct ChainLink {
+    Eigen::Isometry3d X_PL_zero;
+    Eigen::Vector3d axis_L;
+    bool revolute = false;
+    int joint = -1;  // index into joint order; -1: a joint the policy does not drive (angle 0)
+  };
+  // Pose of leg k's foot in the root frame: the product along its chain, in LinkPoses' order
+  // (so the same values, bit for bit), without posing every other link of the robot.
+  Eigen::Vector3d FootInRoot(int k, const Eigen::VectorXd& q) const;
+  std::array<std::vector<ChainLink>, 4> foot_chain_;  // root's child first, foot last
   Eigen::VectorXd default_q_;
-  sim::RobotModel model_;  // for the odometry's forward kinematics
 };
 
 // Registers backend "tg" (PolicySpec.file: the parameter file). Safe to call more than once.

@@ -127,6 +127,30 @@ TEST(TgPolicy, OdometryIsTheStanceFootVelocityReversed) {
   }
 }
 
+// The odometry poses only the feet's chains; it must give what posing the whole robot with
+// RobotModel::LinkPoses gives, bit for bit, at an arbitrary pose (shipped policies depend on it).
+TEST(TgPolicy, OdometryEqualsTheWholeRobotsKinematicsExactly) {
+  for (const char* robot : {"solo8", "solo9", "solo12"}) {
+    const sim::RobotModel m = sim::LoadRobotModel(kRobots, robot);
+    const TgPolicy p(DefaultTgParams(m, Gait::kTrot), m);
+    Eigen::VectorXd q(m.num_dofs()), dq(m.num_dofs());
+    for (int i = 0; i < m.num_dofs(); ++i) {
+      q[i] = m.joints[i].default_rad + 0.1 * std::sin(1.0 + i);
+      dq[i] = 2.0 * std::cos(3.0 * i);
+    }
+    const auto X0 = m.LinkPoses(Eigen::Isometry3d::Identity(), q);
+    const auto X1 = m.LinkPoses(Eigen::Isometry3d::Identity(), q + 1e-3 * dq);
+    const char* feet[] = {"FL_FOOT", "FR_FOOT", "HL_FOOT", "HR_FOOT"};
+    for (int k = 0; k < 4; ++k) {
+      const int l = m.LinkIndex(feet[k]);
+      const double expected = -(X1[l].translation().x() - X0[l].translation().x()) / 1e-3;
+      std::array<bool, 4> only{};
+      only[k] = true;
+      EXPECT_EQ(p.OdometrySpeed(q, dq, only), expected) << robot << " " << feet[k];
+    }
+  }
+}
+
 // Commanded straight, the base turned 0.2 rad to the right since the start: the heading loop
 // turns left, the stride split of a +0.2·heading_gain rad/s turn signal.
 TEST(TgPolicy, HeadingErrorTurnsBackTowardsTheTarget) {
