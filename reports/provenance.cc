@@ -60,8 +60,14 @@ std::string GitCommit(const std::string& source_dir) {
 bool GitDirty(const std::string& source_dir, const std::string& exclude) {
   bool ok = false;
   std::string args = "status --porcelain --untracked-files=no";
-  if (!exclude.empty())
-    args += " -- . " + ShellQuote(":(exclude)" + std::filesystem::absolute(exclude).string());
+  if (!exclude.empty()) {
+    // git refuses a pathspec outside the work tree (and the status would read clean): a
+    // folder outside the source tree excludes nothing.
+    const auto inside = std::filesystem::weakly_canonical(exclude).lexically_relative(
+        std::filesystem::weakly_canonical(source_dir));
+    if (!inside.empty() && *inside.begin() != "..")
+      args += " -- . " + ShellQuote(":(exclude)" + inside.string());
+  }
   const std::string out = Git(source_dir, args, ok);
   return ok && !out.empty();
 }
