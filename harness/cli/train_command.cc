@@ -71,27 +71,16 @@ int Train(const TrainCliOptions& o, const GlobalOptions& global, const std::stri
   g_train_interrupted = false;
   auto old = std::signal(SIGINT, OnTrainSigint);
   const auto t0 = std::chrono::steady_clock::now();
-  const auto res =
-      train::Train(c, global.robots_dir, out, o.resume, &std::cout, &g_train_interrupted);
+  // Where the policy came from, beyond what the trainer knows: the source commit (dirty when
+  // tracked files outside the output folder differ), the version and the command.
+  const nlohmann::ordered_json provenance = {{"git_commit", ctx.git_commit},
+                                             {"git_dirty", ctx.git_dirty},
+                                             {"solobench_version", ctx.solobench_version},
+                                             {"command", cmdline}};
+  const auto res = train::Train(c, global.robots_dir, out, o.resume, &std::cout,
+                                &g_train_interrupted, provenance);
   std::signal(SIGINT, old);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  // Where the policy came from, beyond what the trainer knows: the source commit (dirty when
-  // tracked files differed before training wrote its own), the version, the command and the
-  // learning curve's last row.
-  if (std::filesystem::exists(out / "policy.json")) {
-    train::TgPolicyParams p = train::LoadTgPolicy(out / "policy.json");
-    p.provenance["git_commit"] = ctx.git_commit;
-    p.provenance["git_dirty"] = ctx.git_dirty;
-    p.provenance["solobench_version"] = ctx.solobench_version;
-    p.provenance["command"] = cmdline;
-    if (!res.curve.empty()) {
-      const train::CurveRow& last = res.curve.back();
-      p.provenance["final_curve"] = {{"iteration", last.iteration},
-                                     {"mean_reward", last.mean_reward},
-                                     {"max_reward", last.max_reward}};
-    }
-    train::SaveTgPolicy(p, out / "policy.json");
-  }
   {
     std::ofstream f(out / "command.txt", o.resume ? std::ios::app : std::ios::trunc);
     f << "command: " << cmdline << "\nseed: " << c.seed << "\niterations: " << res.iteration

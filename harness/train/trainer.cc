@@ -196,7 +196,7 @@ RolloutResult Rollout(const sim::RobotModel& model, const TgPolicy& policy,
 
 TrainResult Train(const TrainConfig& c, const std::filesystem::path& robots_dir,
                   const std::filesystem::path& out_dir, bool resume, std::ostream* progress,
-                  const std::atomic<bool>* cancel) {
+                  const std::atomic<bool>* cancel, const Json& provenance) {
   ValidateArsConfig(c.ars);
   const sim::RobotModel model = sim::LoadRobotModel(robots_dir, c.robot);
   const Gait gait = ParseGait(c.gait);
@@ -279,6 +279,11 @@ TrainResult Train(const TrainConfig& c, const std::filesystem::path& robots_dir,
         {"eval_reward", NumberOrNull(res.best_eval)},
         {"wall_s", wall_before + elapsed()},
         {"config", TrainConfigToJson(c)}};
+    for (auto it = provenance.begin(); it != provenance.end(); ++it) p.provenance[it.key()] = *it;
+    if (!res.curve.empty())
+      p.provenance["final_curve"] = {{"iteration", res.curve.back().iteration},
+                                     {"mean_reward", res.curve.back().mean_reward},
+                                     {"max_reward", res.curve.back().max_reward}};
     SaveTgPolicy(p, out_dir / "policy.json");
   };
 

@@ -77,9 +77,12 @@ struct TrainResult {
 };
 
 // Runs (or resumes) training into `out_dir`; progress lines go to `progress` (may be null).
-// `cancel` (may be null) stops after the current iteration, with a checkpoint.
+// `cancel` (may be null) stops after the current iteration, with a checkpoint. Every
+// policy.json written carries `provenance`'s entries (what the caller knows: commit, command)
+// after the trainer's own, then the learning curve's last row as final_curve.
 TrainResult Train(const TrainConfig& config, const std::filesystem::path& robots_dir,
                   const std::filesystem::path& out_dir, bool resume, std::ostream* progress,
-                  const std::atomic<bool>* cancel = nullptr);
+                  const std::atomic<bool>* cancel = nullptr,
+                  const nlohmann::ordered_json& provenance = nlohmann::ordered_json::object());
 
 }  // namespace solobench::train

@@ -41,6 +41,20 @@ TEST(Trainer, SameSeedSameParametersWithOneAndTwoThreads) {
   EXPECT_NE(Train(c, kRobots, Dir("t3"), false, nullptr).theta, a.theta);
 }
 
+TEST(Trainer, PolicyCarriesTheCallersProvenanceAndTheLastCurveRow) {
+  const TrainConfig c = Tiny();
+  const auto dir = Dir("provenance");
+  const TrainResult r = Train(c, kRobots, dir, false, nullptr, nullptr,
+                              {{"git_commit", "abc123"}, {"command", "solobench train -x"}});
+  const nlohmann::ordered_json prov = LoadTgPolicy(dir / "policy.json").provenance;
+  EXPECT_EQ(prov.at("git_commit"), "abc123");
+  EXPECT_EQ(prov.at("command"), "solobench train -x");
+  EXPECT_EQ(prov.at("seed"), c.seed);  // the trainer's own entries stay
+  ASSERT_FALSE(r.curve.empty());
+  EXPECT_EQ(prov.at("final_curve").at("iteration"), r.curve.back().iteration);
+  EXPECT_EQ(prov.at("final_curve").at("mean_reward"), r.curve.back().mean_reward);
+}
+
 TEST(Trainer, ResumeFromACheckpointEqualsAnUninterruptedRun) {
   TrainConfig c = Tiny();
   const TrainResult full = Train(c, kRobots, Dir("full"), false, nullptr);
