@@ -27,7 +27,9 @@ TEST(Evaluate, FiguresPerCommandAndThreadIndependent) {
   EXPECT_EQ(one.forward_speed_mean, two.forward_speed_mean);  // bit-identical
   EXPECT_EQ(one.yaw_rate_error, two.yaw_rate_error);
   EXPECT_TRUE(std::isfinite(one.forward_speed_error));
-  EXPECT_NEAR(one.forward_speed_error, std::abs(one.forward_speed_mean - 0.5), 0.5);
+  // The mean of per-episode |errors| is at least the |error| of the mean (triangle inequality).
+  EXPECT_GE(one.forward_speed_error, std::abs(one.forward_speed_mean - 0.5) - 1e-12);
+  EXPECT_GE(one.yaw_rate_error, std::abs(one.yaw_rate_mean + 0.2) - 1e-12);
   EXPECT_TRUE(std::isnan(one.waist_rms));  // solo8 has no waist
   EXPECT_GE(one.gait_match, 0.0);
   EXPECT_LE(one.gait_match, 1.0);
