@@ -1,7 +1,6 @@
 #include "harness/train/train_config.h"
 
 #include <algorithm>
-#include <set>
 #include <stdexcept>
 #include <vector>
 
@@ -47,32 +46,10 @@ Json TrainConfigToJson(const TrainConfig& c) {
 TrainConfig TrainConfigFromJson(const Json& j) {
   TrainConfig c;
   if (!j.is_object()) throw std::invalid_argument("train config must be a JSON object");
-  static const std::set<std::string> known = {"robot",
-                                              "gait",
-                                              "variant",
-                                              "seed",
-                                              "iterations",
-                                              "threads",
-                                              "ars",
-                                              "reward",
-                                              "rollout_s",
-                                              "vx_min",
-                                              "vx_max",
-                                              "yaw_min",
-                                              "yaw_max",
-                                              "table_i",
-                                              "physics_dt_s",
-                                              "decimation",
-                                              "eval_every",
-                                              "eval_episodes",
-                                              "checkpoint_every",
-                                              "obs_min_std",
-                                              "kp_Nm_per_rad",
-                                              "kd_Nm_s_per_rad",
-                                              "feedback_scale_rad",
-                                              "tg_scale"};
+  // The keys are those TrainConfigToJson writes, so the two cannot drift apart.
+  static const Json known = TrainConfigToJson(TrainConfig{});
   for (auto it = j.begin(); it != j.end(); ++it)
-    if (!known.count(it.key()))
+    if (!known.contains(it.key()))
       throw std::invalid_argument("train config: unknown key '" + it.key() + "'");
   try {
     c.robot = j.value("robot", c.robot);
