@@ -1,207 +1,32 @@
 #include "render/rasterizer.h"
 
-#define GL_GLEXT_PROTOTYPES 1
-#include <GL/osmesa.h>
-// osmesa.h brings GL/gl.h, which brings GL/glext.h with the 3.3 entry points libOSMesa exports
-
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <stdexcept>
 
+#include "render/raster_mesh.h"
+#include "render/raster_shader.h"
+
 namespace solobench::render {
-namespace {
 
-// location of each vertex attribute; 2–5 the instance's model matrix columns, 6 its colour
-enum Attrib : GLuint { kPos = 0, kNormal = 1, kModel0 = 2, kRgba = 6 };
-
-// modes of the one shader program
-enum Mode : GLint { kLit = 0, kGround = 1, kFlat = 2 };
-
-const char* kVertexShader = R"(#version 330 core
-layout(location = 0) in vec3 a_pos;
-layout(location = 1) in vec3 a_normal;
-layout(location = 2) in vec4 a_m0;
-layout(location = 3) in vec4 a_m1;
-layout(location = 4) in vec4 a_m2;
-layout(location = 5) in vec4 a_m3;
-layout(location = 6) in vec4 a_rgba;
-uniform mat4 u_view_proj;
-out vec3 v_pos;
-out vec3 v_normal;
-out vec4 v_rgba;
-void main() {
-  mat4 m = mat4(a_m0, a_m1, a_m2, a_m3);
-  vec4 p = m * vec4(a_pos, 1.0);
-  // m = R·S: the normal transform R·S⁻¹ is m·S⁻², S² the squared column lengths
-  mat3 l = mat3(m);
-  vec3 inv_s2 = 1.0 / max(vec3(dot(l[0], l[0]), dot(l[1], l[1]), dot(l[2], l[2])), vec3(1e-12));
-  v_normal = l * (a_normal * inv_s2);
-  v_pos = p.xyz;
-  v_rgba = a_rgba;
-  gl_Position = u_view_proj * p;
-}
-)";
-
-const char* kFragmentShader = R"(#version 330 core
-in vec3 v_pos;
-in vec3 v_normal;
-in vec4 v_rgba;
-uniform int u_mode;          // 0 lit primitive, 1 ground (plane or terrain), 2 flat colour
-uniform int u_height_shaded; // ground: colour by height instead of checker
-uniform vec2 u_height_range; // ground: z of the lowest and highest terrain sample
-uniform float u_checker;
-uniform vec3 u_light;
-uniform vec3 u_eye;
-uniform vec3 u_sky;
-out vec4 o_color;
-void main() {
-  if (u_mode == 2) {
-    o_color = vec4(v_rgba.rgb, 1.0);
-    return;
-  }
-  vec3 albedo = v_rgba.rgb;
-  if (u_mode == 1) {
-    float c = mod(floor(v_pos.x / u_checker) + floor(v_pos.y / u_checker), 2.0);
-    if (u_height_shaded == 1) {
-      float h = clamp((v_pos.z - u_height_range.x) / (u_height_range.y - u_height_range.x), 0.0, 1.0);
-      albedo = mix(vec3(0.28, 0.42, 0.30), vec3(0.80, 0.70, 0.52), h) * (0.92 + 0.08 * c);
-    } else {
-      albedo = mix(vec3(0.50, 0.52, 0.55), vec3(0.72, 0.73, 0.75), c);
-    }
-  }
-  vec3 n = normalize(v_normal);
-  if (!gl_FrontFacing) n = -n;
-  float diffuse = max(dot(n, u_light), 0.0);
-  float hemi = 0.5 + 0.5 * n.z;
-  vec3 color = albedo * (0.25 + 0.15 * hemi + 0.7 * diffuse);
-  // distance haze hides the checker's aliasing near the horizon
-  float haze = smoothstep(12.0, 45.0, distance(v_pos, u_eye));
-  o_color = vec4(mix(color, u_sky, haze), 1.0);
-}
-)";
-
-struct Mesh {
-  std::vector<float> vertices;  // (x, y, z, nx, ny, nz) per vertex
-  std::vector<uint32_t> indices;
-  void Add(const Eigen::Vector3f& p, const Eigen::Vector3f& n) {
-    vertices.insert(vertices.end(), {p.x(), p.y(), p.z(), n.x(), n.y(), n.z()});
-  }
-  uint32_t count() const { return static_cast<uint32_t>(vertices.size() / 6); }
-};
-
-// unit box: ±0.5 on each axis, a normal per face
-Mesh BoxMesh() {
-  Mesh m;
-  for (int axis = 0; axis < 3; ++axis) {
-    for (int sign = -1; sign <= 1; sign += 2) {
-      Eigen::Vector3f n = Eigen::Vector3f::Zero();
-      n[axis] = static_cast<float>(sign);
-      const Eigen::Vector3f u = Eigen::Vector3f::Unit((axis + 1) % 3);
-      const Eigen::Vector3f v = n.cross(u);
-      const uint32_t base = m.count();
-      for (const auto& [a, b] : {std::pair{-1, -1}, {1, -1}, {1, 1}, {-1, 1}})
-        m.Add(0.5f * (n + static_cast<float>(a) * u + static_cast<float>(b) * v), n);
-      m.indices.insert(m.indices.end(), {base, base + 1, base + 2, base, base + 2, base + 3});
-    }
-  }
-  return m;
-}
-
-// unit sphere: radius 1, latitude-longitude grid
-Mesh SphereMesh(int slices, int stacks) {
-  Mesh m;
-  for (int i = 0; i <= stacks; ++i) {
-    const double theta = M_PI * i / stacks;
-    for (int j = 0; j <= slices; ++j) {
-      const double phi = 2 * M_PI * j / slices;
-      const Eigen::Vector3f p(static_cast<float>(std::sin(theta) * std::cos(phi)),
-                              static_cast<float>(std::sin(theta) * std::sin(phi)),
-                              static_cast<float>(std::cos(theta)));
-      m.Add(p, p);
-    }
-  }
-  for (int i = 0; i < stacks; ++i) {
-    for (int j = 0; j < slices; ++j) {
-      const uint32_t a = static_cast<uint32_t>(i * (slices + 1) + j), b = a + slices + 1;
-      m.indices.insert(m.indices.end(), {a, b, a + 1, a + 1, b, b + 1});
-    }
-  }
-  return m;
-}
-
-// unit cylinder: radius 1 about z, z in [−0.5, 0.5], with caps
-Mesh CylinderMesh(int slices) {
-  Mesh m;
-  for (int j = 0; j <= slices; ++j) {
-    const double phi = 2 * M_PI * j / slices;
-    const Eigen::Vector3f n(static_cast<float>(std::cos(phi)), static_cast<float>(std::sin(phi)),
-                            0.0f);
-    m.Add(n + Eigen::Vector3f(0, 0, -0.5f), n);
-    m.Add(n + Eigen::Vector3f(0, 0, 0.5f), n);
-  }
-  for (int j = 0; j < slices; ++j) {
-    const uint32_t a = static_cast<uint32_t>(2 * j);
-    m.indices.insert(m.indices.end(), {a, a + 2, a + 1, a + 1, a + 2, a + 3});
-  }
-  for (int sign = -1; sign <= 1; sign += 2) {
-    const Eigen::Vector3f n(0, 0, static_cast<float>(sign));
-    const uint32_t centre = m.count();
-    m.Add(0.5f * n, n);
-    for (int j = 0; j <= slices; ++j) {
-      const double phi = 2 * M_PI * j / slices;
-      m.Add(Eigen::Vector3f(static_cast<float>(std::cos(phi)), static_cast<float>(std::sin(phi)),
-                            0.5f * static_cast<float>(sign)),
-            n);
-    }
-    for (int j = 0; j < slices; ++j) {
-      const uint32_t a = centre + 1 + static_cast<uint32_t>(j);
-      if (sign > 0)
-        m.indices.insert(m.indices.end(), {centre, a, a + 1});
-      else
-        m.indices.insert(m.indices.end(), {centre, a + 1, a});
-    }
-  }
-  return m;
-}
-
-GLuint CompileShader(GLenum type, const char* source) {
-  const GLuint s = glCreateShader(type);
-  glShaderSource(s, 1, &source, nullptr);
-  glCompileShader(s);
-  GLint ok = 0;
-  glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
-  if (!ok) {
-    char log[2048] = {0};
-    glGetShaderInfoLog(s, sizeof(log), nullptr, log);
-    glDeleteShader(s);
-    throw std::runtime_error(std::string("Rasterizer: ") +
-                             (type == GL_VERTEX_SHADER ? "vertex" : "fragment") +
-                             " shader does not compile: " + log);
-  }
-  return s;
-}
-
-// the model matrix of a primitive: its pose times the scale of the unit mesh
-Eigen::Matrix4f ModelMatrix(const ScenePrimitive& p) {
-  Eigen::Vector3d scale = p.size;  // box: the full extents
-  switch (p.kind) {
-    case sim::Primitive::Kind::kBox:
-      break;
-    case sim::Primitive::Kind::kSphere:
-      scale = Eigen::Vector3d::Constant(p.size.x());
-      break;
-    case sim::Primitive::Kind::kCylinder:
-      scale = Eigen::Vector3d(p.size.x(), p.size.x(), p.size.y());
-      break;
-  }
-  Eigen::Matrix4d m = p.X_WS.matrix();
-  m.block<3, 3>(0, 0) = p.X_WS.linear() * scale.asDiagonal();
-  return m.cast<float>();
-}
-
-}  // namespace
+// the helpers split out of this file, internal to solobench_render
+using internal::BoxMesh;
+using internal::CompileShader;
+using internal::CylinderMesh;
+using internal::kFlat;
+using internal::kFragmentShader;
+using internal::kGround;
+using internal::kLit;
+using internal::kModel0;
+using internal::kNormal;
+using internal::kPos;
+using internal::kRgba;
+using internal::kVertexShader;
+using internal::Mesh;
+using internal::ModelMatrix;
+using internal::SphereMesh;
 
 struct Rasterizer::Gl {
   OSMesaContext context = nullptr;
