@@ -54,6 +54,16 @@ Gait ParseGait(const std::string& name) {
   throw std::invalid_argument("unknown gait '" + name + "' (allowed: trot, leap, crawl)");
 }
 
+const char* ToString(FootSpace space) {
+  return space == FootSpace::kCartesian ? "cartesian" : "joint";
+}
+
+FootSpace ParseFootSpace(const std::string& name) {
+  if (name == "joint") return FootSpace::kJoint;
+  if (name == "cartesian") return FootSpace::kCartesian;
+  throw std::invalid_argument("unknown foot space '" + name + "' (allowed: joint, cartesian)");
+}
+
 GaitShape GaitShapeFor(Gait gait) {
   switch (gait) {
     case Gait::kTrot:
@@ -66,8 +76,9 @@ GaitShape GaitShapeFor(Gait gait) {
   return {};
 }
 
-TgPolicyParams DefaultTgParams(const sim::RobotModel& model, Gait gait) {
+TgPolicyParams DefaultTgParams(const sim::RobotModel& model, Gait gait, FootSpace space) {
   TgPolicyParams p;
+  p.tg.foot_space = space;
   p.robot = model.spec.name;
   p.gait = gait;
   for (const auto& j : model.joints) p.joint_order.push_back(j.name);
@@ -90,6 +101,14 @@ TgPolicyParams DefaultTgParams(const sim::RobotModel& model, Gait gait) {
   } else if (gait == Gait::kLeap) {
     p.tg.frequency_hz = 2.5;
   }
+  if (space == FootSpace::kCartesian) {
+    // The speed loop now adds m/s to the command; the gains are per m/s of estimated error.
+    p.tg.speed_kp = 0.5;
+    p.tg.speed_ki = 1.0;
+    p.tg.odometry_scale = 0.9;
+    p.tg.lift_m = 0.05;
+    if (gait == Gait::kCrawl) p.tg.crouch_m = 0.04;
+  }
   const int n = model.num_dofs();
   const int in = ActorObsDim(n) + kPhaseFeatures;
   p.feedback = Eigen::MatrixXd::Zero(n + kNumModulations, in);
@@ -106,7 +125,8 @@ nlohmann::ordered_json TgParamsToJson(const TgPolicyParams& p) {
   j["joint_order"] = p.joint_order;
   j["gait_shape"] = {{"phase_offset_cycle", p.shape.phase_offset},
                      {"duty_factor", p.shape.duty_factor}};
-  j["tg"] = {{"frequency_hz", p.tg.frequency_hz},
+  j["tg"] = {{"foot_space", ToString(p.tg.foot_space)},
+             {"frequency_hz", p.tg.frequency_hz},
              {"stride_rad", p.tg.stride_rad},
              {"stride_per_mps", p.tg.stride_per_mps},
              {"lift_rad", p.tg.lift_rad},
@@ -122,6 +142,16 @@ nlohmann::ordered_json TgParamsToJson(const TgPolicyParams& p) {
                      {"stride_rad", p.modulation.stride_rad},
                      {"lift_rad", p.modulation.lift_rad},
                      {"turn_rad", p.modulation.turn_rad}};
+  if (p.tg.foot_space == FootSpace::kCartesian) {
+    j["tg"]["step_m"] = p.tg.step_m;
+    j["tg"]["step_gain"] = p.tg.step_gain;
+    j["tg"]["lift_m"] = p.tg.lift_m;
+    j["tg"]["turn_gain"] = p.tg.turn_gain;
+    j["tg"]["crouch_m"] = p.tg.crouch_m;
+    j["modulation"]["step_m"] = p.modulation.step_m;
+    j["modulation"]["lift_m"] = p.modulation.lift_m;
+    j["modulation"]["turn_m"] = p.modulation.turn_m;
+  }
   j["feedback_scale_rad"] = p.feedback_scale_rad;
   std::vector<double> m;
   for (int r = 0; r < p.feedback.rows(); ++r)
@@ -166,6 +196,24 @@ TgPolicyParams TgParamsFromJson(const nlohmann::ordered_json& j) {
   p.modulation.stride_rad = Field<double>(mod, "stride_rad", "modulation");
   p.modulation.lift_rad = Field<double>(mod, "lift_rad", "modulation");
   p.modulation.turn_rad = Field<double>(mod, "turn_rad", "modulation");
+  // Cartesian foot space came later still: files without it are joint space.
+  if (tg.contains("foot_space")) {
+    try {
+      p.tg.foot_space = ParseFootSpace(Field<std::string>(tg, "foot_space", "tg"));
+    } catch (const std::invalid_argument& e) {
+      throw std::runtime_error(std::string("tg policy: tg.foot_space: ") + e.what());
+    }
+  }
+  if (p.tg.foot_space == FootSpace::kCartesian) {
+    p.tg.step_m = Field<double>(tg, "step_m", "tg");
+    p.tg.step_gain = Field<double>(tg, "step_gain", "tg");
+    p.tg.lift_m = Field<double>(tg, "lift_m", "tg");
+    p.tg.turn_gain = Field<double>(tg, "turn_gain", "tg");
+    p.tg.crouch_m = Field<double>(tg, "crouch_m", "tg");
+    p.modulation.step_m = Field<double>(mod, "step_m", "modulation");
+    p.modulation.lift_m = Field<double>(mod, "lift_m", "modulation");
+    p.modulation.turn_m = Field<double>(mod, "turn_m", "modulation");
+  }
   p.feedback_scale_rad = Field<double>(j, "feedback_scale_rad", "");
   const auto& fb = j.at("feedback");
   const int rows = Field<int>(fb, "rows", "feedback"), cols = Field<int>(fb, "cols", "feedback");
@@ -241,24 +289,13 @@ TgPolicy::TgPolicy(TgPolicyParams params, const sim::RobotModel& model) : p_(std
     for (size_t f = 0; f < model.spec.feet.size() && foot < 0; ++f)
       if (model.spec.feet[f].link.rfind(leg, 0) == 0) foot = model.foot_links[f];
     if (foot < 0) throw std::invalid_argument("tg policy: robot lacks a foot for " + leg);
-    for (int l = foot; model.links[l].parent >= 0; l = model.links[l].parent) {
-      const sim::LinkModel& link = model.links[l];
-      ChainLink c{link.X_PL_zero, link.axis_L, link.joint_type == sim::JointType::kRevolute, -1};
-      for (int j = 0; j < n_; ++j)
-        if (model.joints[j].link == l) c.joint = j;
-      foot_chain_[k].insert(foot_chain_[k].begin(), c);
-    }
+    std::vector<int> joints;
+    for (int j : {legs_[k].haa, legs_[k].hfe, legs_[k].kfe})
+      if (j >= 0) joints.push_back(j);
+    chains_[k] = LegChain(model, foot, joints);
+    foot_default_H_[k] = chains_[k].FootInHip(default_q_);
+    hip_R_[k] = chains_[k].HipInRoot();
   }
-}
-
-Eigen::Vector3d TgPolicy::FootInRoot(int k, const Eigen::VectorXd& q) const {
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  for (const ChainLink& c : foot_chain_[k]) {
-    Eigen::Isometry3d X_PL = c.X_PL_zero;
-    if (c.revolute) X_PL.rotate(Eigen::AngleAxisd(c.joint >= 0 ? q[c.joint] : 0.0, c.axis_L));
-    X = X * X_PL;
-  }
-  return X.translation();
 }
 
 double TgPolicy::OdometrySpeed(const Eigen::VectorXd& q, const Eigen::VectorXd& dq,
@@ -271,7 +308,7 @@ double TgPolicy::OdometrySpeed(const Eigen::VectorXd& q, const Eigen::VectorXd& 
   int count = 0;
   for (int k = 0; k < 4; ++k) {
     if (!stance[k]) continue;
-    sum -= (FootInRoot(k, q1).x() - FootInRoot(k, q).x()) / kEps;
+    sum -= (chains_[k].FootInRoot(q1).x() - chains_[k].FootInRoot(q).x()) / kEps;
     ++count;
   }
   return count > 0 ? sum / count : std::numeric_limits<double>::quiet_NaN();
@@ -285,14 +322,16 @@ std::unique_ptr<episode::PolicyState> TgPolicy::NewEpisode() const {
 
 Eigen::VectorXd TgPolicy::TgOffsets(double phase, const episode::CommandSample& command,
                                     const Eigen::Vector4d& mod, std::array<bool, 4>* swing,
-                                    std::array<double, 4>* progress, double stride_extra_rad,
-                                    double turn_signal_rad_s) const {
+                                    std::array<double, 4>* progress, double speed_extra,
+                                    double turn_signal_rad_s, double amplitude) const {
+  const double w = std::isnan(turn_signal_rad_s) ? command.yaw_rate_rad_s : turn_signal_rad_s;
+  if (p_.tg.foot_space == FootSpace::kCartesian)
+    return CartesianOffsets(phase, command, mod, swing, progress, speed_extra, w, amplitude);
   Eigen::VectorXd off = Eigen::VectorXd::Zero(n_);
   const double pi = std::numbers::pi;
   const double duty = Clip(p_.shape.duty_factor, 0.05, 0.95);
   const double stride = p_.tg.stride_rad + p_.tg.stride_per_mps * command.vx_m_s +
-                        mod[1] * p_.modulation.stride_rad + stride_extra_rad;
-  const double w = std::isnan(turn_signal_rad_s) ? command.yaw_rate_rad_s : turn_signal_rad_s;
+                        mod[1] * p_.modulation.stride_rad + speed_extra;
   const double turn = p_.tg.turn_per_radps * w + mod[3] * p_.modulation.turn_rad;
   const double lift = std::max(0.0, p_.tg.lift_rad + mod[2] * p_.modulation.lift_rad);
   for (int k = 0; k < 4; ++k) {
@@ -352,6 +391,7 @@ void TgPolicy::Act(episode::PolicyState& state, const sim::RobotState& observed,
   const double heading = HeadingOf(observed.q_WR);
   if (!s.started) s.heading_target_rad = heading;
   s.started = true;
+  s.elapsed_s += dt;
   s.last_t_s = observed.t_s;
 
   // Heading loop: integrate the command, never let the target run away from the base.
@@ -368,19 +408,33 @@ void TgPolicy::Act(episode::PolicyState& state, const sim::RobotState& observed,
     s.speed_estimate_m_s +=
         dt / (kSpeedFilterS + dt) * (p_.tg.odometry_scale * v_odo - s.speed_estimate_m_s);
   const double e_speed = command.vx_m_s - s.speed_estimate_m_s;
-  s.speed_integral_rad = Clip(s.speed_integral_rad + p_.tg.speed_ki * e_speed * dt,
-                              -kMaxSpeedIntegralRad, kMaxSpeedIntegralRad);
+  const double max_integral =
+      p_.tg.foot_space == FootSpace::kCartesian ? kMaxSpeedIntegralMps : kMaxSpeedIntegralRad;
+  s.speed_integral_rad =
+      Clip(s.speed_integral_rad + p_.tg.speed_ki * e_speed * dt, -max_integral, max_integral);
   const double f = std::max(0.2, p_.tg.frequency_hz + mod[0] * p_.modulation.frequency_hz);
   s.phase += f * dt;
   s.phase -= std::floor(s.phase);
 
-  const Eigen::VectorXd tg = TgOffsets(s.phase, command, mod, &s.swing, &s.swing_progress,
-                                       p_.tg.speed_kp * e_speed + s.speed_integral_rad,
-                                       command.yaw_rate_rad_s + p_.tg.heading_gain * e_heading);
+  const double speed_extra = p_.tg.speed_kp * e_speed + s.speed_integral_rad;
+  const double w = command.yaw_rate_rad_s + p_.tg.heading_gain * e_heading;
+  const double amplitude = std::min(1.0, s.elapsed_s / kStartRampS);
+  const Eigen::VectorXd tg =
+      TgOffsets(s.phase, command, mod, &s.swing, &s.swing_progress, speed_extra, w, amplitude);
+  // Cartesian paths also give the joints their velocity (a finite difference along the phase),
+  // so the PD's damping does not drag the swing foot behind its path and land it late.
+  Eigen::VectorXd dq_target = Eigen::VectorXd::Zero(n_);
+  if (p_.tg.foot_space == FootSpace::kCartesian) {
+    constexpr double kDt = 1e-3;  // s
+    dq_target =
+        (TgOffsets(s.phase + f * kDt, command, mod, nullptr, nullptr, speed_extra, w, amplitude) -
+         tg) /
+        kDt;
+  }
   out->resize(n_);
   for (int i = 0; i < n_; ++i) {
     const double q = default_q_[i] + tg[i] + p_.feedback_scale_rad * Clip(u[i], -1.0, 1.0);
-    (*out)[i] = {q, 0.0, p_.kp_Nm_per_rad, p_.kd_Nm_s_per_rad, 0.0};
+    (*out)[i] = {q, dq_target[i], p_.kp_Nm_per_rad, p_.kd_Nm_s_per_rad, 0.0};
     s.prev_target[i] = q;
   }
 }

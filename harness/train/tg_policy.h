@@ -32,6 +32,20 @@
 //            sideways against the hind feet and the body yaws (how a waist about x turns a robot
 //            whose legs only swing fore and aft); plus waist_rad·sin(2πφ).
 //   output   q_target = q_default + TG + feedback, tracked by PD (kp, kd) with no feed-forward.
+// Foot space "cartesian" (tg.foot_space; files without it are "joint", as above) replaces the
+// joint sinusoids by foot paths in each leg's hip frame H (see leg_kinematics.h), solved to joint
+// angles by inverse kinematics from the default pose:
+//   stance   the foot moves in a straight line at the default height, at constant speed, from
+//            +d/2 to −d/2, d = step_gain · T_stance · (v − w·r_y, w·r_x) + (step_m, 0) with
+//            v the commanded speed (plus the speed loop, here in m/s), w the turn signal and
+//            (r_x, r_y) the hip's position in the root frame: the displacement a planted foot
+//            has when the body moves at (v, w) (turn_gain scales the w terms). A constant foot
+//            speed keeps stance feet planted where a cosine sweep makes them slide, and the
+//            constant height keeps them loaded.
+//   swing    back to +d/2 along a cycloid (zero speed at lift-off and touchdown), raised by
+//            lift_m · (1 − cos 2πs)/2.
+//   crouch_m lifts every foot towards its hip (crawl's lowered base).
+// A leg without HAA cannot follow the sideways part; solo12's can, so it turns with its HAA.
 // Heading, odometry and the phase use only the actor observation (quaternion, q, dq) and the
 // policy's own state, so the policy stays deployable on the real robot's sensors.
 //
@@ -54,6 +68,7 @@
 
 #include "harness/episode/policy.h"
 #include "harness/sim/robot_model.h"
+#include "harness/train/leg_kinematics.h"
 
 namespace solobench::train {
 
@@ -74,7 +89,12 @@ struct GaitShape {
 // walk FL 0, HR 0.25, FR 0.5, HL 0.75 (lateral sequence) with duty 0.75.
 GaitShape GaitShapeFor(Gait gait);
 
+enum class FootSpace { kJoint, kCartesian };
+const char* ToString(FootSpace space);              // "joint", "cartesian"
+FootSpace ParseFootSpace(const std::string& name);  // throws std::invalid_argument
+
 struct TgParams {
+  FootSpace foot_space = FootSpace::kJoint;
   double frequency_hz = 2.5;
   double stride_rad = 0.05;      // HFE half-sweep at zero command
   double stride_per_mps = 0.25;  // extra half-sweep per m/s of commanded forward speed
@@ -87,7 +107,18 @@ struct TgParams {
   double speed_ki = 0;           // stride integral, rad per m of accumulated speed error
   double odometry_scale = 1;     // leg-odometry speed → base speed
   double waist_twist_per_radps = 0;  // static waist twist, rad per rad/s of turn signal
+  // Cartesian foot space only (the joint-space stride, lift, turn and crouch are unused there;
+  // speed_kp is then m/s per m/s and speed_ki m/s per m).
+  double step_m = 0;     // stance displacement added at any command, m
+  double step_gain = 1;  // times the kinematic stance displacement
+  double lift_m = 0.05;  // swing height, m
+  double turn_gain = 1;  // times the turn signal's part of the displacement
+  double crouch_m = 0;   // every foot this much closer to its hip, m
 };
+inline constexpr double kMaxSpeedIntegralMps = 0.3;  // the cartesian speed loop's integral
+// Cartesian paths grow from the default pose over this long at an episode's start, so the
+// robot does not jump from standing into a full stride.
+inline constexpr double kStartRampS = 0.5;
 inline constexpr double kMaxHeadingErrorRad = 0.5;
 inline constexpr double kMaxSpeedIntegralRad = 0.25;
 inline constexpr double kSpeedFilterS = 0.25;
@@ -97,6 +128,11 @@ struct ModulationScales {
   double stride_rad = 0.1;
   double lift_rad = 0.1;
   double turn_rad = 0.1;
+  // Cartesian foot space: stance displacement, swing height, and the left/right displacement
+  // difference, m.
+  double step_m = 0.02;
+  double lift_m = 0.02;
+  double turn_m = 0.02;
 };
 inline constexpr int kNumModulations = 4;
 inline constexpr int kPhaseFeatures = 2;
@@ -123,7 +159,8 @@ struct TgPolicyParams {
 inline int ActorObsDim(int num_joints) { return 6 + 3 * num_joints; }
 
 // Default parameters for a robot and gait: zero feedback, unit normalizer, hand-set TG.
-TgPolicyParams DefaultTgParams(const sim::RobotModel& model, Gait gait);
+TgPolicyParams DefaultTgParams(const sim::RobotModel& model, Gait gait,
+                               FootSpace space = FootSpace::kJoint);
 
 nlohmann::ordered_json TgParamsToJson(const TgPolicyParams& p);
 // Throws std::runtime_error naming the field on a malformed file.
@@ -135,6 +172,7 @@ TgPolicyParams LoadTgPolicy(const std::filesystem::path& file);
 struct TgState : episode::PolicyState {
   double phase = 0;
   double last_t_s = 0;
+  double elapsed_s = 0;  // since the episode's first step
   bool started = false;
   Eigen::VectorXd prev_target;             // joint order
   std::array<bool, 4> swing{};             // per foot (FL, FR, HL, HR): in TG swing
@@ -142,7 +180,7 @@ struct TgState : episode::PolicyState {
   Eigen::VectorXd last_input;              // the raw (unnormalized) policy input of the last step
   double heading_target_rad = 0;           // integrated yaw-rate command
   double speed_estimate_m_s = 0;           // low-passed leg odometry
-  double speed_integral_rad = 0;           // stride integral term
+  double speed_integral_rad = 0;           // speed-loop integral (rad; cartesian: m/s)
 };
 
 // Heading of the base x axis projected on the world xy plane, rad in (−π, π].
@@ -159,13 +197,20 @@ class TgPolicy : public episode::Policy {
            std::vector<sim::JointCommand>* out) const override;
   const TgPolicyParams& params() const { return p_; }
 
-  // The TG alone (no feedback, no modulation) at global phase φ: joint offsets in joint order.
-  // stride_extra_rad adds to the stride (the speed loop); turn_signal_rad_s replaces the yaw
-  // command in the turn terms (the heading loop's w); NaN: the yaw command itself.
-  Eigen::VectorXd TgOffsets(
-      double phase, const episode::CommandSample& command, const Eigen::Vector4d& modulation,
-      std::array<bool, 4>* swing, std::array<double, 4>* progress, double stride_extra_rad = 0,
-      double turn_signal_rad_s = std::numeric_limits<double>::quiet_NaN()) const;
+  // The TG alone (no feedback) at global phase φ: joint offsets in joint order. speed_extra
+  // is the speed loop's output: rad added to the stride (joint foot space) or m/s added to the
+  // commanded speed (cartesian); turn_signal_rad_s replaces the yaw command in the turn terms
+  // (the heading loop's w); NaN: the yaw command itself. amplitude ∈ [0, 1] scales the cartesian
+  // paths (Act ramps it up over kStartRampS from the default pose; joint space ignores it).
+  Eigen::VectorXd TgOffsets(double phase, const episode::CommandSample& command,
+                            const Eigen::Vector4d& modulation, std::array<bool, 4>* swing,
+                            std::array<double, 4>* progress, double speed_extra = 0,
+                            double turn_signal_rad_s = std::numeric_limits<double>::quiet_NaN(),
+                            double amplitude = 1) const;
+  // Cartesian foot space: leg k's foot target in its hip frame at leg phase ph ∈ [0, 1) (stance
+  // first) for stance displacement d (x, y in H, m) and swing height lift (m).
+  Eigen::Vector3d FootTarget(int k, double ph, const Eigen::Vector2d& d, double lift_m) const;
+  const LegChain& leg_chain(int k) const { return chains_[k]; }
 
   // Leg odometry: the base's forward speed (root frame x, m/s) from joint angles and rates,
   // averaged over the feet flagged in `stance`; NaN when none is.
@@ -182,17 +227,13 @@ class TgPolicy : public episode::Policy {
   int n_ = 0;
   int waist_ = -1;
   std::array<Leg, 4> legs_;
-  // One link of the chain from the root to a foot, as RobotModel::LinkPoses poses it.
-  struct ChainLink {
-    Eigen::Isometry3d X_PL_zero;
-    Eigen::Vector3d axis_L;
-    bool revolute = false;
-    int joint = -1;  // index into joint order; -1: a joint the policy does not drive (angle 0)
-  };
-  // Pose of leg k's foot in the root frame: the product along its chain, in LinkPoses' order
-  // (so the same values, bit for bit), without posing every other link of the robot.
-  Eigen::Vector3d FootInRoot(int k, const Eigen::VectorXd& q) const;
-  std::array<std::vector<ChainLink>, 4> foot_chain_;  // root's child first, foot last
+  Eigen::VectorXd CartesianOffsets(double phase, const episode::CommandSample& command,
+                                   const Eigen::Vector4d& mod, std::array<bool, 4>* swing,
+                                   std::array<double, 4>* progress, double speed_extra, double w,
+                                   double amplitude) const;
+  std::array<LegChain, 4> chains_;
+  std::array<Eigen::Vector3d, 4> foot_default_H_;  // each foot at the default pose, in H
+  std::array<Eigen::Vector3d, 4> hip_R_;           // each hip frame's origin in the root frame
   Eigen::VectorXd default_q_;
 };
 

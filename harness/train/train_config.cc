@@ -15,6 +15,7 @@ Json TrainConfigToJson(const TrainConfig& c) {
   j["robot"] = c.robot;
   j["gait"] = c.gait;
   j["variant"] = c.variant;
+  j["foot_space"] = c.foot_space;
   j["seed"] = c.seed;
   j["iterations"] = c.iterations;
   j["threads"] = c.threads;
@@ -55,6 +56,8 @@ TrainConfig TrainConfigFromJson(const Json& j) {
     c.robot = j.value("robot", c.robot);
     c.gait = j.value("gait", c.gait);
     c.variant = j.value("variant", c.variant);
+    c.foot_space = j.value("foot_space", c.foot_space);
+    ParseFootSpace(c.foot_space);  // throws, naming the allowed values
     c.seed = j.value("seed", c.seed);
     c.iterations = j.value("iterations", c.iterations);
     c.threads = j.value("threads", c.threads);

@@ -21,6 +21,7 @@ struct TrainConfig {
   std::string robot = "solo8";
   std::string gait = "trot";
   std::string variant = "default";
+  std::string foot_space = "joint";  // the tg policy's foot space: "joint" or "cartesian"
   uint64_t seed = 1;
   int iterations = 300;
   int threads = 0;  // 0: hardware concurrency (not part of the result)
@@ -38,8 +39,11 @@ struct TrainConfig {
   double obs_min_std = 0.01;
   double kp_Nm_per_rad = 20, kd_Nm_s_per_rad = 0.5;
   double feedback_scale_rad = 0.3;
-  // Per-unit scales of the TG entries of θ (Hz, rad, rad per m/s, rad, rad per rad/s, rad,
-  // rad/s per rad, rad per m/s, rad per m, rad per rad/s, 1).
+  // Per-unit scales of the TG entries of θ. Joint foot space: frequency (Hz), stride (rad),
+  // stride per m/s, lift (rad), turn (rad per rad/s), waist (rad), heading gain (rad/s per rad),
+  // speed kp (rad per m/s), speed ki (rad per m), waist twist (rad per rad/s), odometry scale.
+  // Cartesian: the same but step_m (m), step_gain, lift_m (m), turn_gain, and the speed gains in
+  // m/s per m/s and m/s per m.
   std::array<double, kNumTgParams> tg_scale{1.0, 0.2, 0.3, 0.3, 0.3, 0.2, 1.0, 0.1, 0.3, 0.5, 0.2};
 };
 nlohmann::ordered_json TrainConfigToJson(const TrainConfig& c);

@@ -107,6 +107,8 @@ Json ResultKey(const TrainConfig& c) {
   j.erase("iterations");
   j.erase("threads");
   j.erase("checkpoint_every");
+  // Checkpoints from before the cartesian foot space have no foot_space: joint.
+  if (c.foot_space == "joint") j.erase("foot_space");
   return j;
 }
 
@@ -135,13 +137,21 @@ TgPolicyParams ParamsFromTheta(const TrainConfig& c, const sim::RobotModel& mode
   if (theta.size() != ThetaSize(model))
     throw std::invalid_argument("theta has " + std::to_string(theta.size()) + " values, expected " +
                                 std::to_string(ThetaSize(model)));
-  TgPolicyParams p = DefaultTgParams(model, ParseGait(c.gait));
+  const FootSpace space = ParseFootSpace(c.foot_space);
+  TgPolicyParams p = DefaultTgParams(model, ParseGait(c.gait), space);
   const auto& s = c.tg_scale;
   p.tg.frequency_hz += s[0] * theta[0];
-  p.tg.stride_rad += s[1] * theta[1];
-  p.tg.stride_per_mps += s[2] * theta[2];
-  p.tg.lift_rad += s[3] * theta[3];
-  p.tg.turn_per_radps += s[4] * theta[4];
+  if (space == FootSpace::kCartesian) {
+    p.tg.step_m += s[1] * theta[1];
+    p.tg.step_gain += s[2] * theta[2];
+    p.tg.lift_m += s[3] * theta[3];
+    p.tg.turn_gain += s[4] * theta[4];
+  } else {
+    p.tg.stride_rad += s[1] * theta[1];
+    p.tg.stride_per_mps += s[2] * theta[2];
+    p.tg.lift_rad += s[3] * theta[3];
+    p.tg.turn_per_radps += s[4] * theta[4];
+  }
   p.tg.heading_gain += s[6] * theta[6];
   p.tg.speed_kp += s[7] * theta[7];
   p.tg.speed_ki += s[8] * theta[8];

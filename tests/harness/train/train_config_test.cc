@@ -40,12 +40,18 @@ TEST(TrainConfig, TgScaleMustHoldOneValuePerTgParameter) {
   }
 }
 
+TEST(TrainConfig, FootSpaceDefaultsToJointAndRoundTrips) {
+  EXPECT_EQ(TrainConfigFromJson({{"robot", "solo12"}}).foot_space, "joint");
+  EXPECT_EQ(TrainConfigFromJson({{"foot_space", "cartesian"}}).foot_space, "cartesian");
+}
+
 TEST(TrainConfig, BadValuesAreRejected) {
   for (const auto& [key, value] : {std::pair<const char*, nlohmann::ordered_json>{"gait", "gallop"},
                                    {"rollout_s", 0.0},
                                    {"iterations", -1},
                                    {"eval_every", 0},
-                                   {"robot", 5}}) {
+                                   {"robot", 5},
+                                   {"foot_space", "polar"}}) {
     auto j = TrainConfigToJson(TrainConfig{});
     j[key] = value;
     EXPECT_ANY_THROW(TrainConfigFromJson(j)) << key;

@@ -26,6 +26,31 @@ std::filesystem::path Dir(const std::string& name) {
   return d;
 }
 
+// θ's TG slots 1–4 are the joint stride terms or, in cartesian foot space, the foot-path terms.
+TEST(Trainer, ThetaMapsOntoTheFootSpacesParameters) {
+  TrainConfig c = Tiny();
+  const sim::RobotModel m = sim::LoadRobotModel(kRobots, c.robot);
+  Eigen::VectorXd theta = Eigen::VectorXd::Zero(ThetaSize(m));
+  theta.head<5>() << 0.1, 0.2, 0.3, 0.4, 0.5;
+  const int in = ActorObsDim(m.num_dofs()) + kPhaseFeatures;
+  const Eigen::VectorXd mean = Eigen::VectorXd::Zero(in), std = Eigen::VectorXd::Ones(in);
+  const TgPolicyParams joint = ParamsFromTheta(c, m, theta, mean, std);
+  const TgPolicyParams joint0 = DefaultTgParams(m, Gait::kTrot);
+  EXPECT_NEAR(joint.tg.stride_rad - joint0.tg.stride_rad, c.tg_scale[1] * 0.2, 1e-12);
+  EXPECT_NEAR(joint.tg.turn_per_radps - joint0.tg.turn_per_radps, c.tg_scale[4] * 0.5, 1e-12);
+  EXPECT_EQ(joint.tg.step_gain, joint0.tg.step_gain);
+  c.foot_space = "cartesian";
+  const TgPolicyParams cart = ParamsFromTheta(c, m, theta, mean, std);
+  const TgPolicyParams cart0 = DefaultTgParams(m, Gait::kTrot, FootSpace::kCartesian);
+  EXPECT_EQ(cart.tg.foot_space, FootSpace::kCartesian);
+  EXPECT_NEAR(cart.tg.step_m - cart0.tg.step_m, c.tg_scale[1] * 0.2, 1e-12);
+  EXPECT_NEAR(cart.tg.step_gain - cart0.tg.step_gain, c.tg_scale[2] * 0.3, 1e-12);
+  EXPECT_NEAR(cart.tg.lift_m - cart0.tg.lift_m, c.tg_scale[3] * 0.4, 1e-12);
+  EXPECT_NEAR(cart.tg.turn_gain - cart0.tg.turn_gain, c.tg_scale[4] * 0.5, 1e-12);
+  EXPECT_EQ(cart.tg.stride_rad, cart0.tg.stride_rad);
+  EXPECT_NEAR(cart.tg.frequency_hz - cart0.tg.frequency_hz, c.tg_scale[0] * 0.1, 1e-12);
+}
+
 TEST(Trainer, SameSeedSameParametersWithOneAndTwoThreads) {
   TrainConfig c = Tiny();
   c.threads = 1;

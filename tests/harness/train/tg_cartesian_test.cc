@@ -1,0 +1,151 @@
+// The tg policy's cartesian foot space (harness/train/tg_cartesian.cc).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "harness/train/tg_policy.h"
+
+namespace solobench::train {
+namespace {
+
+const std::filesystem::path kRobots = std::filesystem::path(SOLOBENCH_SOURCE_DIR) / "robots";
+
+Eigen::VectorXd DefaultPose(const sim::RobotModel& m) {
+  Eigen::VectorXd q(m.num_dofs());
+  for (int i = 0; i < m.num_dofs(); ++i) q[i] = m.joints[i].default_rad;
+  return q;
+}
+
+// Foot k in its hip frame with the TG's offsets at global phase φ.
+Eigen::Vector3d Foot(const TgPolicy& p, const sim::RobotModel& m, int k, double phase,
+                     const episode::CommandSample& cmd, std::array<bool, 4>* swing = nullptr) {
+  std::array<bool, 4> sw;
+  const Eigen::VectorXd off = p.TgOffsets(phase, cmd, Eigen::Vector4d::Zero(), &sw, nullptr);
+  if (swing) *swing = sw;
+  return p.leg_chain(k).FootInHip(DefaultPose(m) + off);
+}
+
+// In stance a foot moves straight back at the default height and constant speed, by the
+// displacement of a planted foot under a body moving at the commanded speed.
+TEST(TgCartesian, StanceIsAStraightConstantSpeedLineAtTheDefaultHeight) {
+  for (const char* robot : {"solo8", "solo9", "solo12"}) {
+    const sim::RobotModel m = sim::LoadRobotModel(kRobots, robot);
+    const TgPolicyParams params = DefaultTgParams(m, Gait::kTrot, FootSpace::kCartesian);
+    const TgPolicy p(params, m);
+    const double duty = params.shape.duty_factor;
+    const double t_stance = duty / params.tg.frequency_hz;
+    const Eigen::Vector3d home = p.leg_chain(0).FootInHip(DefaultPose(m));
+    const episode::CommandSample cmd{0.5, 0.0};
+    std::array<bool, 4> sw;
+    const Eigen::Vector3d a = Foot(p, m, 0, 0.0, cmd, &sw);
+    EXPECT_FALSE(sw[0]) << robot;
+    const Eigen::Vector3d b = Foot(p, m, 0, 0.5 * duty, cmd);
+    const Eigen::Vector3d c = Foot(p, m, 0, 0.999 * duty, cmd);
+    EXPECT_NEAR(a.x() - home.x(), 0.5 * 0.5 * t_stance, 1e-6) << robot;  // starts d/2 forward
+    EXPECT_NEAR(b.x(), home.x(), 1e-6) << robot;                         // under the hip mid-way
+    EXPECT_NEAR(c.x() - home.x(), -0.5 * 0.5 * t_stance * 0.998, 1e-6) << robot;
+    for (const Eigen::Vector3d& f : {a, b, c}) EXPECT_NEAR(f.z(), home.z(), 1e-6) << robot;
+    EXPECT_NEAR(b.y(), home.y(), 1e-6) << robot;
+  }
+}
+
+// Swing lifts the foot by lift_m at its middle and brings it forward again.
+TEST(TgCartesian, SwingLiftsByLiftM) {
+  const sim::RobotModel m = sim::LoadRobotModel(kRobots, "solo9");
+  const TgPolicyParams params = DefaultTgParams(m, Gait::kTrot, FootSpace::kCartesian);
+  const TgPolicy p(params, m);
+  const double duty = params.shape.duty_factor;
+  const Eigen::Vector3d home = p.leg_chain(3).FootInHip(DefaultPose(m));
+  std::array<bool, 4> sw;
+  const Eigen::Vector3d mid = Foot(p, m, 3, duty + 0.5 * (1 - duty), {0.5, 0.0}, &sw);  // HR
+  EXPECT_TRUE(sw[3]);
+  EXPECT_NEAR(mid.z() - home.z(), params.tg.lift_m, 1e-6);
+  EXPECT_NEAR(mid.x(), home.x(), 1e-6);
+}
+
+// The gaits keep their phase offsets and duty factors in cartesian space.
+TEST(TgCartesian, GaitsKeepTheirSchedule) {
+  const sim::RobotModel m = sim::LoadRobotModel(kRobots, "solo12");
+  for (Gait gait : {Gait::kTrot, Gait::kLeap, Gait::kCrawl}) {
+    const TgPolicy p(DefaultTgParams(m, gait, FootSpace::kCartesian), m);
+    const GaitShape shape = GaitShapeFor(gait);
+    for (int k = 0; k < 4; ++k) {
+      std::array<bool, 4> before, after;
+      Foot(p, m, k, shape.phase_offset[k] - 1e-4, {0.5, 0}, &before);
+      Foot(p, m, k, shape.phase_offset[k] + 1e-4, {0.5, 0}, &after);
+      EXPECT_TRUE(before[k] && !after[k]) << ToString(gait) << " foot " << k << " touches down";
+    }
+  }
+}
+
+// Turning left (w > 0): the left feet's stance displacement shrinks and the right's grows by
+// w·r_y·T_stance; solo12's front feet also sweep right (−y) and its hind feet left in stance.
+TEST(TgCartesian, TurningFollowsThePlantedFootKinematics) {
+  for (const char* robot : {"solo8", "solo12"}) {
+    const sim::RobotModel m = sim::LoadRobotModel(kRobots, robot);
+    const TgPolicy p(DefaultTgParams(m, Gait::kTrot, FootSpace::kCartesian), m);
+    const episode::CommandSample left{0.5, 0.4}, straight{0.5, 0.0};
+    // Stance start for FL and HR is φ = 0; for FR and HL φ = 0.5.
+    const double fl = Foot(p, m, 0, 0.0, left).x() - Foot(p, m, 0, 0.0, straight).x();
+    const double fr = Foot(p, m, 1, 0.5, left).x() - Foot(p, m, 1, 0.5, straight).x();
+    EXPECT_LT(fl, -1e-3) << robot;
+    EXPECT_GT(fr, 1e-3) << robot;
+    EXPECT_NEAR(fl, -fr, 1e-3) << robot;  // symmetric robot
+    if (m.JointIndex("FL_HAA") >= 0) {
+      EXPECT_GT(Foot(p, m, 0, 0.0, left).y() - Foot(p, m, 0, 0.0, straight).y(), 1e-3);
+      EXPECT_LT(Foot(p, m, 3, 0.0, left).y() - Foot(p, m, 3, 0.0, straight).y(), -1e-3);
+    }
+  }
+}
+
+// The first step of an episode holds the default pose; the paths grow over kStartRampS, and
+// the joints get the paths' velocity as their target.
+TEST(TgCartesian, EpisodesStartFromTheDefaultPose) {
+  const sim::RobotModel m = sim::LoadRobotModel(kRobots, "solo12");
+  const TgPolicy p(DefaultTgParams(m, Gait::kTrot, FootSpace::kCartesian), m);
+  auto st = p.NewEpisode();
+  sim::RobotState s;
+  s.q = DefaultPose(m);
+  s.dq = Eigen::VectorXd::Zero(m.num_dofs());
+  std::vector<sim::JointCommand> out;
+  p.Act(*st, s, {0.6, -0.4}, &out);
+  for (int i = 0; i < m.num_dofs(); ++i) EXPECT_NEAR(out[i].q_target_rad, s.q[i], 1e-9) << i;
+  double moving = 0;
+  for (double t = 0.02; t < kStartRampS + 0.3; t += 0.02) {
+    s.t_s = t;
+    p.Act(*st, s, {0.6, -0.4}, &out);
+    for (const auto& c : out) moving = std::max(moving, std::abs(c.dq_target_rad_s));
+  }
+  EXPECT_GT(moving, 0.5);  // rad/s: a 2.5 Hz stride
+  double away = 0;
+  for (int i = 0; i < m.num_dofs(); ++i)
+    away = std::max(away, std::abs(out[i].q_target_rad - s.q[i]));
+  EXPECT_GT(away, 0.05);  // rad: after the ramp the legs follow the full paths
+}
+
+TEST(TgCartesian, FileRoundTripAndOlderFilesAreJointSpace) {
+  const sim::RobotModel m = sim::LoadRobotModel(kRobots, "solo12");
+  TgPolicyParams p = DefaultTgParams(m, Gait::kCrawl, FootSpace::kCartesian);
+  p.tg.step_gain = 1.2345678901234;
+  p.tg.turn_gain = 0.75;
+  p.modulation.turn_m = 0.031;
+  const TgPolicyParams q = TgParamsFromJson(TgParamsToJson(p));
+  EXPECT_EQ(q.tg.foot_space, FootSpace::kCartesian);
+  EXPECT_EQ(q.tg.step_gain, p.tg.step_gain);
+  EXPECT_EQ(q.tg.crouch_m, p.tg.crouch_m);
+  EXPECT_EQ(q.modulation.turn_m, 0.031);
+  EXPECT_EQ(TgParamsToJson(q).dump(), TgParamsToJson(p).dump());
+
+  auto j = TgParamsToJson(DefaultTgParams(m, Gait::kTrot));
+  EXPECT_EQ(j["tg"].count("step_m"), 0u);  // joint-space files carry no cartesian fields
+  j["tg"].erase("foot_space");
+  EXPECT_EQ(TgParamsFromJson(j).tg.foot_space, FootSpace::kJoint);
+  j["tg"]["foot_space"] = "polar";
+  EXPECT_THROW(TgParamsFromJson(j), std::runtime_error);
+  auto c = TgParamsToJson(p);
+  c["tg"].erase("lift_m");
+  EXPECT_THROW(TgParamsFromJson(c), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace solobench::train
