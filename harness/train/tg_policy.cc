@@ -102,12 +102,21 @@ TgPolicyParams DefaultTgParams(const sim::RobotModel& model, Gait gait, FootSpac
     p.tg.frequency_hz = 2.5;
   }
   if (space == FootSpace::kCartesian) {
-    // The speed loop now adds m/s to the command; the gains are per m/s of estimated error.
+    // From open-loop trials (zero feedback, 16 episodes under Table I, 0.6 m/s and −0.4 rad/s):
+    // the speed loop adds m/s to the command, its gains per m/s of estimated error; with the
+    // feet planted the odometry reads low (solo12 trot made 0.63 m/s at scale 1.1, 0.80 at 0.9);
+    // a 2 Hz crawl needs 0.23 m strides for 0.6 m/s, at 2.5 Hz it kept all 16 up and was
+    // recognised as a walk in 12; legs without HAA turn by the stride split alone and need
+    // twice the planted-foot split (yaw-rate error 0.35 → 0.22 rad/s on solo9 trot).
     p.tg.speed_kp = 0.5;
     p.tg.speed_ki = 1.0;
-    p.tg.odometry_scale = 0.9;
+    p.tg.odometry_scale = 1.15;
     p.tg.lift_m = 0.05;
-    if (gait == Gait::kCrawl) p.tg.crouch_m = 0.04;
+    p.tg.turn_gain = model.JointIndex("FL_HAA") >= 0 ? 1.0 : 2.0;
+    if (gait == Gait::kCrawl) {
+      p.tg.frequency_hz = 2.5;
+      p.tg.crouch_m = 0.04;
+    }
   }
   const int n = model.num_dofs();
   const int in = ActorObsDim(n) + kPhaseFeatures;
