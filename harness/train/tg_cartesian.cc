@@ -29,7 +29,7 @@ Eigen::Vector3d TgPolicy::FootTarget(int k, double ph, const Eigen::Vector2d& d,
 Eigen::VectorXd TgPolicy::CartesianOffsets(double phase, const episode::CommandSample& command,
                                            const Eigen::Vector4d& mod, std::array<bool, 4>* swing,
                                            std::array<double, 4>* progress, double speed_extra,
-                                           double w, double amplitude) const {
+                                           double w, double amplitude, const HipTilt* tilt) const {
   const double pi = std::numbers::pi;
   const double duty = std::clamp(p_.shape.duty_factor, 0.05, 0.95);
   const double f = std::max(0.2, p_.tg.frequency_hz + mod[0] * p_.modulation.frequency_hz);
@@ -47,8 +47,10 @@ Eigen::VectorXd TgPolicy::CartesianOffsets(double phase, const episode::CommandS
     Eigen::Vector2d d(p_.tg.step_gain * t_stance * (v - turn * r.y()) + step,
                       p_.tg.step_gain * t_stance * turn * r.x());
     d.x() += (legs_[k].left ? -1.0 : 1.0) * mod[3] * p_.modulation.turn_m;
-    chains_[k].Solve(FootTarget(k, ph, amplitude * d, amplitude * lift), &q);
+    Eigen::Vector3d target = FootTarget(k, ph, amplitude * d, amplitude * lift);
     const bool sw = ph >= duty;
+    if (tilt && !sw) target.z() += p_.tg.level_gain * tilt->rise_m[k];
+    chains_[k].Solve(target, &q);
     if (swing) (*swing)[k] = sw;
     if (progress) (*progress)[k] = sw ? (ph - duty) / (1 - duty) : 0.0;
   }

@@ -117,6 +117,9 @@ TgPolicyParams DefaultTgParams(const sim::RobotModel& model, Gait gait, FootSpac
       p.tg.frequency_hz = 2.5;
       p.tg.crouch_m = 0.04;
     }
+    // Levelling (tg_policy.h) helped solo12's trot; the same trials cost the crawl survival
+    // (100 → 88 % at 0.25) and the leap fell either way.
+    p.tg.level_gain = gait == Gait::kTrot ? 0.25 : 0.0;
   }
   const int n = model.num_dofs();
   const int in = ActorObsDim(n) + kPhaseFeatures;
@@ -157,6 +160,8 @@ nlohmann::ordered_json TgParamsToJson(const TgPolicyParams& p) {
     j["tg"]["lift_m"] = p.tg.lift_m;
     j["tg"]["turn_gain"] = p.tg.turn_gain;
     j["tg"]["crouch_m"] = p.tg.crouch_m;
+    j["tg"]["level_gain"] = p.tg.level_gain;
+
     j["modulation"]["step_m"] = p.modulation.step_m;
     j["modulation"]["lift_m"] = p.modulation.lift_m;
     j["modulation"]["turn_m"] = p.modulation.turn_m;
@@ -219,6 +224,7 @@ TgPolicyParams TgParamsFromJson(const nlohmann::ordered_json& j) {
     p.tg.lift_m = Field<double>(tg, "lift_m", "tg");
     p.tg.turn_gain = Field<double>(tg, "turn_gain", "tg");
     p.tg.crouch_m = Field<double>(tg, "crouch_m", "tg");
+    p.tg.level_gain = Field<double>(tg, "level_gain", "tg");
     p.modulation.step_m = Field<double>(mod, "step_m", "modulation");
     p.modulation.lift_m = Field<double>(mod, "lift_m", "modulation");
     p.modulation.turn_m = Field<double>(mod, "turn_m", "modulation");
@@ -332,10 +338,11 @@ std::unique_ptr<episode::PolicyState> TgPolicy::NewEpisode() const {
 Eigen::VectorXd TgPolicy::TgOffsets(double phase, const episode::CommandSample& command,
                                     const Eigen::Vector4d& mod, std::array<bool, 4>* swing,
                                     std::array<double, 4>* progress, double speed_extra,
-                                    double turn_signal_rad_s, double amplitude) const {
+                                    double turn_signal_rad_s, double amplitude,
+                                    const HipTilt* tilt) const {
   const double w = std::isnan(turn_signal_rad_s) ? command.yaw_rate_rad_s : turn_signal_rad_s;
   if (p_.tg.foot_space == FootSpace::kCartesian)
-    return CartesianOffsets(phase, command, mod, swing, progress, speed_extra, w, amplitude);
+    return CartesianOffsets(phase, command, mod, swing, progress, speed_extra, w, amplitude, tilt);
   Eigen::VectorXd off = Eigen::VectorXd::Zero(n_);
   const double pi = std::numbers::pi;
   const double duty = Clip(p_.shape.duty_factor, 0.05, 0.95);
@@ -428,17 +435,27 @@ void TgPolicy::Act(episode::PolicyState& state, const sim::RobotState& observed,
   const double speed_extra = p_.tg.speed_kp * e_speed + s.speed_integral_rad;
   const double w = command.yaw_rate_rad_s + p_.tg.heading_gain * e_heading;
   const double amplitude = std::min(1.0, s.elapsed_s / kStartRampS);
-  const Eigen::VectorXd tg =
-      TgOffsets(s.phase, command, mod, &s.swing, &s.swing_progress, speed_extra, w, amplitude);
+  // Levelling: how far the tilt has raised each leg over an upright base (yaw does not enter
+  // the rotation's z row).
+  HipTilt tilt;
+  if (p_.tg.foot_space == FootSpace::kCartesian) {
+    const Eigen::RowVector3d z_row = observed.q_WR.toRotationMatrix().row(2);
+    for (int k = 0; k < 4; ++k) {
+      const Eigen::Vector3d r = hip_R_[k] + foot_default_H_[k];  // the foot, upright
+      tilt.rise_m[k] = z_row.dot(r) - r.z();
+    }
+  }
+  const Eigen::VectorXd tg = TgOffsets(s.phase, command, mod, &s.swing, &s.swing_progress,
+                                       speed_extra, w, amplitude, &tilt);
   // Cartesian paths also give the joints their velocity (a finite difference along the phase),
   // so the PD's damping does not drag the swing foot behind its path and land it late.
   Eigen::VectorXd dq_target = Eigen::VectorXd::Zero(n_);
   if (p_.tg.foot_space == FootSpace::kCartesian) {
     constexpr double kDt = 1e-3;  // s
-    dq_target =
-        (TgOffsets(s.phase + f * kDt, command, mod, nullptr, nullptr, speed_extra, w, amplitude) -
-         tg) /
-        kDt;
+    dq_target = (TgOffsets(s.phase + f * kDt, command, mod, nullptr, nullptr, speed_extra, w,
+                           amplitude, &tilt) -
+                 tg) /
+                kDt;
   }
   out->resize(n_);
   for (int i = 0; i < n_; ++i) {

@@ -45,6 +45,12 @@
 //   swing    back to +d/2 along a cycloid (zero speed at lift-off and touchdown), raised by
 //            lift_m · (1 − cos 2πs)/2.
 //   crouch_m lifts every foot towards its hip (crawl's lowered base).
+//   level    the base's roll and pitch (from its quaternion) raise leg k by Δh_k over an
+//            upright base; its stance foot is lifted by level_gain·Δh_k, which pushes the low
+//            side up and lets the high side down. Less roll about the support diagonal puts the
+//            swing feet down on schedule (open loop on solo12 trot under Table I, 16 episodes:
+//            trot recognised in 88 % at gain 0.25 against 56 % at 0; a rate term, and swing
+//            feet reaching down by Δh_k, both cost survival).
 // A leg without HAA cannot follow the sideways part; solo12's can, so it turns with its HAA.
 // Heading, odometry and the phase use only the actor observation (quaternion, q, dq) and the
 // policy's own state, so the policy stays deployable on the real robot's sensors.
@@ -109,11 +115,18 @@ struct TgParams {
   double waist_twist_per_radps = 0;  // static waist twist, rad per rad/s of turn signal
   // Cartesian foot space only (the joint-space stride, lift, turn and crouch are unused there;
   // speed_kp is then m/s per m/s and speed_ki m/s per m).
-  double step_m = 0;     // stance displacement added at any command, m
-  double step_gain = 1;  // times the kinematic stance displacement
-  double lift_m = 0.05;  // swing height, m
-  double turn_gain = 1;  // times the turn signal's part of the displacement
-  double crouch_m = 0;   // every foot this much closer to its hip, m
+  double step_m = 0;      // stance displacement added at any command, m
+  double step_gain = 1;   // times the kinematic stance displacement
+  double lift_m = 0.05;   // swing height, m
+  double turn_gain = 1;   // times the turn signal's part of the displacement
+  double crouch_m = 0;    // every foot this much closer to its hip, m
+  double level_gain = 0;  // share of a hip's tilt-induced rise its stance foot follows
+};
+
+// How far the base's roll and pitch have raised each foot's default position (FL, FR, HL, HR)
+// above where an upright base would hold it, m (the levelling loop's input).
+struct HipTilt {
+  std::array<double, 4> rise_m{};
 };
 inline constexpr double kMaxSpeedIntegralMps = 0.3;  // the cartesian speed loop's integral
 // Cartesian paths grow from the default pose over this long at an episode's start, so the
@@ -201,12 +214,13 @@ class TgPolicy : public episode::Policy {
   // is the speed loop's output: rad added to the stride (joint foot space) or m/s added to the
   // commanded speed (cartesian); turn_signal_rad_s replaces the yaw command in the turn terms
   // (the heading loop's w); NaN: the yaw command itself. amplitude ∈ [0, 1] scales the cartesian
-  // paths (Act ramps it up over kStartRampS from the default pose; joint space ignores it).
+  // paths (Act ramps it up over kStartRampS from the default pose; joint space ignores it);
+  // tilt feeds the cartesian levelling (none: an upright base).
   Eigen::VectorXd TgOffsets(double phase, const episode::CommandSample& command,
                             const Eigen::Vector4d& modulation, std::array<bool, 4>* swing,
                             std::array<double, 4>* progress, double speed_extra = 0,
                             double turn_signal_rad_s = std::numeric_limits<double>::quiet_NaN(),
-                            double amplitude = 1) const;
+                            double amplitude = 1, const HipTilt* tilt = nullptr) const;
   // Cartesian foot space: leg k's foot target in its hip frame at leg phase ph ∈ [0, 1) (stance
   // first) for stance displacement d (x, y in H, m) and swing height lift (m).
   Eigen::Vector3d FootTarget(int k, double ph, const Eigen::Vector2d& d, double lift_m) const;
@@ -230,7 +244,7 @@ class TgPolicy : public episode::Policy {
   Eigen::VectorXd CartesianOffsets(double phase, const episode::CommandSample& command,
                                    const Eigen::Vector4d& mod, std::array<bool, 4>* swing,
                                    std::array<double, 4>* progress, double speed_extra, double w,
-                                   double amplitude) const;
+                                   double amplitude, const HipTilt* tilt) const;
   std::array<LegChain, 4> chains_;
   std::array<Eigen::Vector3d, 4> foot_default_H_;  // each foot at the default pose, in H
   std::array<Eigen::Vector3d, 4> hip_R_;           // each hip frame's origin in the root frame

@@ -123,17 +123,62 @@ TEST(TgCartesian, EpisodesStartFromTheDefaultPose) {
   EXPECT_GT(away, 0.05);  // rad: after the ramp the legs follow the full paths
 }
 
+// Levelling lifts each stance foot by level_gain times its leg's tilt-induced rise; swing feet
+// keep their path. Act derives the rise from the base quaternion: rolled left side up, the left
+// legs rise.
+TEST(TgCartesian, LevellingLiftsStanceFeetByTheirLegsRise) {
+  const sim::RobotModel m = sim::LoadRobotModel(kRobots, "solo12");
+  TgPolicyParams params = DefaultTgParams(m, Gait::kTrot, FootSpace::kCartesian);
+  params.tg.level_gain = 0.4;
+  const TgPolicy p(params, m);
+  HipTilt tilt;
+  tilt.rise_m = {0.01, -0.01, 0.02, -0.02};
+  std::array<bool, 4> sw;
+  const Eigen::VectorXd flat =
+      p.TgOffsets(0.25, {0.5, 0}, Eigen::Vector4d::Zero(), &sw, nullptr, 0, NAN, 1, nullptr);
+  const Eigen::VectorXd tilted =
+      p.TgOffsets(0.25, {0.5, 0}, Eigen::Vector4d::Zero(), &sw, nullptr, 0, NAN, 1, &tilt);
+  ASSERT_TRUE(!sw[0] && sw[1] && sw[2] && !sw[3]);  // φ = 0.25: FL, HR in stance
+  for (int k = 0; k < 4; ++k) {
+    const double dz = p.leg_chain(k).FootInHip(DefaultPose(m) + tilted).z() -
+                      p.leg_chain(k).FootInHip(DefaultPose(m) + flat).z();
+    EXPECT_NEAR(dz, sw[k] ? 0.0 : 0.4 * tilt.rise_m[k], 1e-6) << k;
+  }
+
+  auto st = p.NewEpisode();
+  sim::RobotState s;
+  s.q = DefaultPose(m);
+  s.dq = Eigen::VectorXd::Zero(m.num_dofs());
+  s.q_WR = Eigen::Quaterniond(Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitX()));  // left up
+  std::vector<sim::JointCommand> rolled, upright;
+  p.Act(*st, s, {0.0, 0.0}, &rolled);  // amplitude 0: only the levelling moves the feet
+  auto st2 = p.NewEpisode();
+  s.q_WR = Eigen::Quaterniond::Identity();
+  p.Act(*st2, s, {0.0, 0.0}, &upright);
+  Eigen::VectorXd qr = DefaultPose(m), qu = DefaultPose(m);
+  for (int i = 0; i < m.num_dofs(); ++i) {
+    qr[i] = rolled[i].q_target_rad;
+    qu[i] = upright[i].q_target_rad;
+  }
+  const double fl = p.leg_chain(0).FootInHip(qr).z() - p.leg_chain(0).FootInHip(qu).z();
+  const double hr = p.leg_chain(3).FootInHip(qr).z() - p.leg_chain(3).FootInHip(qu).z();
+  EXPECT_GT(fl, 1e-3);   // left stance foot drawn up
+  EXPECT_LT(hr, -1e-3);  // right stance foot pushed down
+}
+
 TEST(TgCartesian, FileRoundTripAndOlderFilesAreJointSpace) {
   const sim::RobotModel m = sim::LoadRobotModel(kRobots, "solo12");
   TgPolicyParams p = DefaultTgParams(m, Gait::kCrawl, FootSpace::kCartesian);
   p.tg.step_gain = 1.2345678901234;
   p.tg.turn_gain = 0.75;
   p.modulation.turn_m = 0.031;
+  p.tg.level_gain = 0.3;
   const TgPolicyParams q = TgParamsFromJson(TgParamsToJson(p));
   EXPECT_EQ(q.tg.foot_space, FootSpace::kCartesian);
   EXPECT_EQ(q.tg.step_gain, p.tg.step_gain);
   EXPECT_EQ(q.tg.crouch_m, p.tg.crouch_m);
   EXPECT_EQ(q.modulation.turn_m, 0.031);
+  EXPECT_EQ(q.tg.level_gain, 0.3);
   EXPECT_EQ(TgParamsToJson(q).dump(), TgParamsToJson(p).dump());
 
   auto j = TgParamsToJson(DefaultTgParams(m, Gait::kTrot));
