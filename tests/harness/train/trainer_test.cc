@@ -66,6 +66,21 @@ TEST(Trainer, SameSeedSameParametersWithOneAndTwoThreads) {
   EXPECT_NE(Train(c, kRobots, Dir("t3"), false, nullptr).theta, a.theta);
 }
 
+// The cartesian foot space trains as deterministically, and its policy file says so.
+TEST(Trainer, CartesianRunIsDeterministicAcrossThreads) {
+  TrainConfig c = Tiny();
+  c.robot = "solo12";
+  c.foot_space = "cartesian";
+  c.threads = 1;
+  const auto dir = Dir("cart1");
+  const TrainResult a = Train(c, kRobots, dir, false, nullptr);
+  c.threads = 2;
+  const TrainResult b = Train(c, kRobots, Dir("cart2"), false, nullptr);
+  EXPECT_EQ(a.theta, b.theta);
+  EXPECT_EQ(a.best_eval, b.best_eval);
+  EXPECT_EQ(LoadTgPolicy(dir / "policy.json").tg.foot_space, FootSpace::kCartesian);
+}
+
 TEST(Trainer, PolicyCarriesTheCallersProvenanceAndTheLastCurveRow) {
   const TrainConfig c = Tiny();
   const auto dir = Dir("provenance");
