@@ -51,6 +51,14 @@ Eigen::VectorXd TgPolicy::CartesianOffsets(double phase, const episode::CommandS
     const bool sw = ph >= duty;
     if (tilt && !sw) target.z() += p_.tg.level_gain * tilt->rise_m[k];
     chains_[k].Solve(target, &q);
+    if (legs_[k].haa < 0) {
+      // No HAA: the planted-foot path cannot turn the robot (its front and hind feet would have
+      // to move sideways), so the joint-space stride split is added, which turns it by letting
+      // the feet slide (tg_policy.h).
+      const double a = amplitude * p_.tg.turn_per_radps * w * (legs_[k].left ? -1.0 : 1.0);
+      q[legs_[k].hfe] +=
+          sw ? a * std::cos(pi * (ph - duty) / (1 - duty)) : -a * std::cos(pi * ph / duty);
+    }
     if (swing) (*swing)[k] = sw;
     if (progress) (*progress)[k] = sw ? (ph - duty) / (1 - duty) : 0.0;
   }

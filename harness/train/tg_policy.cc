@@ -106,20 +106,25 @@ TgPolicyParams DefaultTgParams(const sim::RobotModel& model, Gait gait, FootSpac
     // the speed loop adds m/s to the command, its gains per m/s of estimated error; with the
     // feet planted the odometry reads low (solo12 trot made 0.63 m/s at scale 1.1, 0.80 at 0.9);
     // a 2 Hz crawl needs 0.23 m strides for 0.6 m/s, at 2.5 Hz it kept all 16 up and was
-    // recognised as a walk in 12; legs without HAA turn by the stride split alone and need
-    // twice the planted-foot split (yaw-rate error 0.35 → 0.22 rad/s on solo9 trot).
+    // recognised as a walk in 12. Legs without HAA cannot follow the planted-foot turn (twice
+    // its split still left solo9 trot 0.22 rad/s short); the joint-space split turns them, and
+    // after training 0.3 rad per rad/s kept more of them up than 0.4 (94 against 88 % of 50
+    // held-out turning episodes on solo9 trot, yaw-rate error 0.041 against 0.065 rad/s).
     p.tg.speed_kp = 0.5;
     p.tg.speed_ki = 1.0;
     p.tg.odometry_scale = 1.15;
     p.tg.lift_m = 0.05;
-    p.tg.turn_gain = model.JointIndex("FL_HAA") >= 0 ? 1.0 : 2.0;
+    p.tg.turn_gain = 1.0;
+    const bool has_haa = model.JointIndex("FL_HAA") >= 0;
+    if (!has_haa) p.tg.turn_per_radps = 0.3;
     if (gait == Gait::kCrawl) {
       p.tg.frequency_hz = 2.5;
       p.tg.crouch_m = 0.04;
     }
     // Levelling (tg_policy.h) helped solo12's trot; the same trials cost the crawl survival
-    // (100 → 88 % at 0.25) and the leap fell either way.
-    p.tg.level_gain = gait == Gait::kTrot ? 0.25 : 0.0;
+    // (100 → 88 % at 0.25), the leap fell either way, and on solo8 and solo9, whose trot turns
+    // by letting its feet slide, it cost survival too (solo9 trot 81 → 62 %).
+    p.tg.level_gain = gait == Gait::kTrot && has_haa ? 0.25 : 0.0;
   }
   const int n = model.num_dofs();
   const int in = ActorObsDim(n) + kPhaseFeatures;

@@ -52,6 +52,9 @@
 //            trot recognised in 88 % at gain 0.25 against 56 % at 0; a rate term, and swing
 //            feet reaching down by Δh_k, both cost survival).
 // A leg without HAA cannot follow the sideways part; solo12's can, so it turns with its HAA.
+// Without HAA (solo8, solo9) the planted feet cannot turn the robot at all, since its front and
+// hind feet would have to move sideways; those legs also get the joint-space stride split
+// (turn_per_radps·w on HFE, as above), which turns the robot by letting the feet slide.
 // Heading, odometry and the phase use only the actor observation (quaternion, q, dq) and the
 // policy's own state, so the policy stays deployable on the real robot's sensors.
 //
@@ -113,7 +116,8 @@ struct TgParams {
   double speed_ki = 0;           // stride integral, rad per m of accumulated speed error
   double odometry_scale = 1;     // leg-odometry speed → base speed
   double waist_twist_per_radps = 0;  // static waist twist, rad per rad/s of turn signal
-  // Cartesian foot space only (the joint-space stride, lift, turn and crouch are unused there;
+  // Cartesian foot space only (the joint-space stride, lift and crouch are unused there, and so
+  // is turn_per_radps on legs with HAA;
   // speed_kp is then m/s per m/s and speed_ki m/s per m).
   double step_m = 0;      // stance displacement added at any command, m
   double step_gain = 1;   // times the kinematic stance displacement

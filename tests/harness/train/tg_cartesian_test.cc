@@ -98,6 +98,26 @@ TEST(TgCartesian, TurningFollowsThePlantedFootKinematics) {
   }
 }
 
+// Without HAA the joint-space stride split is added on HFE (stance start: −a, a = ±split·w);
+// with HAA it is not.
+TEST(TgCartesian, LegsWithoutHaaAlsoGetTheJointSpaceSplit) {
+  for (const char* robot : {"solo9", "solo12"}) {
+    const sim::RobotModel m = sim::LoadRobotModel(kRobots, robot);
+    TgPolicyParams with = DefaultTgParams(m, Gait::kTrot, FootSpace::kCartesian);
+    TgPolicyParams without = with;
+    with.tg.turn_per_radps = 0.3;
+    without.tg.turn_per_radps = 0;
+    const TgPolicy a(with, m), b(without, m);
+    std::array<bool, 4> sw;
+    const episode::CommandSample cmd{0.5, 0.4};
+    const Eigen::VectorXd d = a.TgOffsets(0.0, cmd, Eigen::Vector4d::Zero(), &sw, nullptr) -
+                              b.TgOffsets(0.0, cmd, Eigen::Vector4d::Zero(), &sw, nullptr);
+    const bool has_haa = m.JointIndex("FL_HAA") >= 0;
+    EXPECT_NEAR(d[m.JointIndex("FL_HFE")], has_haa ? 0.0 : 0.3 * 0.4, 1e-12) << robot;  // left
+    EXPECT_NEAR(d[m.JointIndex("HR_HFE")], has_haa ? 0.0 : -0.3 * 0.4, 1e-12) << robot;
+  }
+}
+
 // The first step of an episode holds the default pose; the paths grow over kStartRampS, and
 // the joints get the paths' velocity as their target.
 TEST(TgCartesian, EpisodesStartFromTheDefaultPose) {
