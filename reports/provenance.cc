@@ -57,17 +57,19 @@ std::string GitCommit(const std::string& source_dir) {
   return ok && !out.empty() ? out : "unknown";
 }
 
-bool GitDirty(const std::string& source_dir, const std::string& exclude) {
+bool GitDirty(const std::string& source_dir, const std::vector<std::string>& exclude) {
   bool ok = false;
   std::string args = "status --porcelain --untracked-files=no";
-  if (!exclude.empty()) {
+  std::string pathspec;
+  for (const std::string& path : exclude) {
     // git refuses a pathspec outside the work tree (and the status would read clean): a
     // folder outside the source tree excludes nothing.
-    const auto inside = std::filesystem::weakly_canonical(exclude).lexically_relative(
+    const auto inside = std::filesystem::weakly_canonical(path).lexically_relative(
         std::filesystem::weakly_canonical(source_dir));
-    if (!inside.empty() && *inside.begin() != "..")
-      args += " -- . " + ShellQuote(":(exclude)" + inside.string());
+    if (!path.empty() && !inside.empty() && *inside.begin() != "..")
+      pathspec += " " + ShellQuote(":(exclude)" + inside.string());
   }
+  if (!pathspec.empty()) args += " -- ." + pathspec;
   const std::string out = Git(source_dir, args, ok);
   return ok && !out.empty();
 }

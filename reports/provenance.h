@@ -41,10 +41,11 @@ RunContext CollectProvenance(const std::string& source_dir,
 // `git rev-parse HEAD` in source_dir; "unknown" when git or the repository is missing.
 std::string GitCommit(const std::string& source_dir);
 // True when `git status --porcelain --untracked-files=no` lists anything, leaving out the
-// tracked files under `exclude` (a path; empty: none). A run that rewrites its own tracked
-// outputs, such as `solobench train` into robots/ROBOT/policies/GAIT, names that folder so
-// that its previous outputs do not count as a change to the source.
-bool GitDirty(const std::string& source_dir, const std::string& exclude = "");
+// tracked files under each path in `exclude` (paths outside source_dir exclude nothing). A run
+// that rewrites tracked outputs, such as `solobench train` into robots/ROBOT/policies/GAIT,
+// names the folders it neither reads nor is built from, so that those do not count as a
+// change to the source.
+bool GitDirty(const std::string& source_dir, const std::vector<std::string>& exclude = {});
 std::string HostName();      // gethostname, "unknown" on failure
 std::string CompilerName();  // from the predefined macros of the compiler that built this
 std::string FormatUtc(std::chrono::system_clock::time_point time);  // whole seconds, "Z"

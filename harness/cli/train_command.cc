@@ -67,7 +67,17 @@ int Train(const TrainCliOptions& o, const GlobalOptions& global, const std::stri
             << c.rollout_s << " s, into " << out.string() << "\n"
             << std::flush;
   reports::RunContext ctx = reports::CollectProvenance(SOLOBENCH_SOURCE_DIR, {});
-  if (ctx.git_commit != "unknown") ctx.git_dirty = reports::GitDirty(SOLOBENCH_SOURCE_DIR, out);
+  if (ctx.git_commit != "unknown") {
+    // Training reads the robot models and its config, never a shipped policy: the policy
+    // folders (its own output among them) do not make the source dirty.
+    std::vector<std::string> exclude{out.string()};
+    const auto robots = std::filesystem::path(SOLOBENCH_SOURCE_DIR) / "robots";
+    std::error_code ec;
+    for (const auto& robot : std::filesystem::directory_iterator(robots, ec))
+      if (std::filesystem::is_directory(robot.path() / "policies"))
+        exclude.push_back((robot.path() / "policies").string());
+    ctx.git_dirty = reports::GitDirty(SOLOBENCH_SOURCE_DIR, exclude);
+  }
   g_train_interrupted = false;
   auto old = std::signal(SIGINT, OnTrainSigint);
   const auto t0 = std::chrono::steady_clock::now();

@@ -38,10 +38,11 @@ TEST(Provenance, DirtyLeavesOutTheExcludedFolder) {
   EXPECT_FALSE(GitDirty(dir.string()));
   ASSERT_EQ(std::system(("echo c > " + q + "/out/policy.json").c_str()), 0);
   EXPECT_TRUE(GitDirty(dir.string()));
-  EXPECT_FALSE(GitDirty(dir.string(), (dir / "out").string()));
-  EXPECT_TRUE(GitDirty(dir.string(), "/nonexistent/elsewhere"));  // outside: excludes nothing
+  EXPECT_FALSE(GitDirty(dir.string(), {(dir / "out").string()}));
+  EXPECT_TRUE(GitDirty(dir.string(), {"/nonexistent/elsewhere"}));  // outside: excludes nothing
   ASSERT_EQ(std::system(("echo d > " + q + "/top.txt").c_str()), 0);
-  EXPECT_TRUE(GitDirty(dir.string(), (dir / "out").string()));
+  EXPECT_TRUE(GitDirty(dir.string(), {(dir / "out").string()}));
+  EXPECT_FALSE(GitDirty(dir.string(), {(dir / "out").string(), (dir / "top.txt").string()}));
   std::filesystem::remove_all(dir);
 }
 
