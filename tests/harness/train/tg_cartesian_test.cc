@@ -186,31 +186,5 @@ TEST(TgCartesian, LevellingLiftsStanceFeetByTheirLegsRise) {
   EXPECT_LT(hr, -1e-3);  // right stance foot pushed down
 }
 
-TEST(TgCartesian, FileRoundTripAndOlderFilesAreJointSpace) {
-  const sim::RobotModel m = sim::LoadRobotModel(kRobots, "solo12");
-  TgPolicyParams p = DefaultTgParams(m, Gait::kCrawl, FootSpace::kCartesian);
-  p.tg.step_gain = 1.2345678901234;
-  p.tg.turn_gain = 0.75;
-  p.modulation.turn_m = 0.031;
-  p.tg.level_gain = 0.3;
-  const TgPolicyParams q = TgParamsFromJson(TgParamsToJson(p));
-  EXPECT_EQ(q.tg.foot_space, FootSpace::kCartesian);
-  EXPECT_EQ(q.tg.step_gain, p.tg.step_gain);
-  EXPECT_EQ(q.tg.crouch_m, p.tg.crouch_m);
-  EXPECT_EQ(q.modulation.turn_m, 0.031);
-  EXPECT_EQ(q.tg.level_gain, 0.3);
-  EXPECT_EQ(TgParamsToJson(q).dump(), TgParamsToJson(p).dump());
-
-  auto j = TgParamsToJson(DefaultTgParams(m, Gait::kTrot));
-  EXPECT_EQ(j["tg"].count("step_m"), 0u);  // joint-space files carry no cartesian fields
-  j["tg"].erase("foot_space");
-  EXPECT_EQ(TgParamsFromJson(j).tg.foot_space, FootSpace::kJoint);
-  j["tg"]["foot_space"] = "polar";
-  EXPECT_THROW(TgParamsFromJson(j), std::runtime_error);
-  auto c = TgParamsToJson(p);
-  c["tg"].erase("lift_m");
-  EXPECT_THROW(TgParamsFromJson(c), std::runtime_error);
-}
-
 }  // namespace
 }  // namespace solobench::train

@@ -179,18 +179,5 @@ TEST(TgPolicy, HeadingErrorTurnsBackTowardsTheTarget) {
   EXPECT_GT((expected - straight).norm(), 1e-3);  // the loop did change the targets
 }
 
-TEST(TgPolicy, OlderFilesWithoutTheLoopsLoadWithThemOff) {
-  const sim::RobotModel m = sim::LoadRobotModel(kRobots, "solo8");
-  auto j = TgParamsToJson(DefaultTgParams(m, Gait::kTrot));
-  for (const char* k :
-       {"heading_gain", "speed_kp", "speed_ki", "waist_twist_per_radps", "odometry_scale"})
-    j["tg"].erase(k);
-  const TgPolicyParams p = TgParamsFromJson(j);
-  EXPECT_EQ(p.tg.heading_gain, 0.0);
-  EXPECT_EQ(p.tg.speed_kp, 0.0);
-  EXPECT_EQ(p.tg.speed_ki, 0.0);
-  EXPECT_EQ(p.tg.odometry_scale, 1.0);
-}
-
 }  // namespace
 }  // namespace solobench::train

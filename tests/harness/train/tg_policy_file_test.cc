@@ -1,0 +1,80 @@
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "harness/train/tg_policy.h"
+
+namespace solobench::train {
+namespace {
+
+const std::filesystem::path kRobots = std::filesystem::path(SOLOBENCH_SOURCE_DIR) / "robots";
+
+TEST(TgPolicyFile, OlderFilesWithoutTheLoopsLoadWithThemOff) {
+  const sim::RobotModel m = sim::LoadRobotModel(kRobots, "solo8");
+  auto j = TgParamsToJson(DefaultTgParams(m, Gait::kTrot));
+  for (const char* k :
+       {"heading_gain", "speed_kp", "speed_ki", "waist_twist_per_radps", "odometry_scale"})
+    j["tg"].erase(k);
+  const TgPolicyParams p = TgParamsFromJson(j);
+  EXPECT_EQ(p.tg.heading_gain, 0.0);
+  EXPECT_EQ(p.tg.speed_kp, 0.0);
+  EXPECT_EQ(p.tg.speed_ki, 0.0);
+  EXPECT_EQ(p.tg.odometry_scale, 1.0);
+}
+
+TEST(TgPolicyFile, CartesianRoundTripAndOlderFilesAreJointSpace) {
+  const sim::RobotModel m = sim::LoadRobotModel(kRobots, "solo12");
+  TgPolicyParams p = DefaultTgParams(m, Gait::kCrawl, FootSpace::kCartesian);
+  p.tg.step_gain = 1.2345678901234;
+  p.tg.turn_gain = 0.75;
+  p.modulation.turn_m = 0.031;
+  p.tg.level_gain = 0.3;
+  const TgPolicyParams q = TgParamsFromJson(TgParamsToJson(p));
+  EXPECT_EQ(q.tg.foot_space, FootSpace::kCartesian);
+  EXPECT_EQ(q.tg.step_gain, p.tg.step_gain);
+  EXPECT_EQ(q.tg.crouch_m, p.tg.crouch_m);
+  EXPECT_EQ(q.modulation.turn_m, 0.031);
+  EXPECT_EQ(q.tg.level_gain, 0.3);
+  EXPECT_EQ(TgParamsToJson(q).dump(), TgParamsToJson(p).dump());
+
+  auto j = TgParamsToJson(DefaultTgParams(m, Gait::kTrot));
+  EXPECT_EQ(j["tg"].count("step_m"), 0u);  // joint-space files carry no cartesian fields
+  j["tg"].erase("foot_space");
+  EXPECT_EQ(TgParamsFromJson(j).tg.foot_space, FootSpace::kJoint);
+  j["tg"]["foot_space"] = "polar";
+  EXPECT_THROW(TgParamsFromJson(j), std::runtime_error);
+  auto c = TgParamsToJson(p);
+  c["tg"].erase("lift_m");
+  EXPECT_THROW(TgParamsFromJson(c), std::runtime_error);
+}
+
+// A malformed file names what is wrong with it.
+TEST(TgPolicyFile, ErrorsNameTheField) {
+  const sim::RobotModel m = sim::LoadRobotModel(kRobots, "solo8");
+  const auto good = TgParamsToJson(DefaultTgParams(m, Gait::kTrot));
+  const auto message = [](const nlohmann::ordered_json& j) {
+    try {
+      TgParamsFromJson(j);
+    } catch (const std::runtime_error& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  auto j = good;
+  j["tg"].erase("lift_rad");
+  EXPECT_NE(message(j).find("missing field tg.lift_rad"), std::string::npos) << message(j);
+  j = good;
+  j["pd"]["kp_Nm_per_rad"] = "stiff";
+  EXPECT_NE(message(j).find("bad field pd.kp_Nm_per_rad"), std::string::npos) << message(j);
+  j = good;
+  j["format"] = "onnx";
+  EXPECT_NE(message(j).find("not a solobench-tg-policy file"), std::string::npos);
+  j = good;
+  j["feedback"]["rows"] = 3;
+  EXPECT_NE(message(j).find("rows × cols"), std::string::npos) << message(j);
+  const auto missing = std::filesystem::path(::testing::TempDir()) / "no_such_policy.json";
+  EXPECT_THROW(LoadTgPolicy(missing), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace solobench::train
