@@ -62,8 +62,8 @@ TEST(LegChain, SolveReachesTargetsNearTheDefaultPose) {
       const Eigen::VectorXd q0 = DefaultPose(m);
       const Eigen::Vector3d p0 = c.FootInHip(q0);
       const int kfe = m.JointIndex(std::string(leg) + "_KFE");
-      for (const Eigen::Vector3d d : {Eigen::Vector3d(0.08, 0, 0), Eigen::Vector3d(-0.08, 0, 0.05),
-                                      Eigen::Vector3d(0.03, 0.04, -0.03)}) {
+      for (const Eigen::Vector3d& d : {Eigen::Vector3d(0.08, 0, 0), Eigen::Vector3d(-0.08, 0, 0.05),
+                                       Eigen::Vector3d(0.03, 0.04, -0.03)}) {
         Eigen::Vector3d want = d;
         if (!has_haa) want.y() = 0;
         Eigen::VectorXd q = q0;
