@@ -38,12 +38,14 @@
 //   stance   the foot moves in a straight line at the default height, at constant speed, from
 //            +d/2 to −d/2, d = step_gain · T_stance · (v − w·r_y, w·r_x) + (step_m, 0) with
 //            v the commanded speed (plus the speed loop, here in m/s), w the turn signal and
-//            (r_x, r_y) the hip's position in the root frame: the displacement a planted foot
-//            has when the body moves at (v, w) (turn_gain scales the w terms). A constant foot
-//            speed keeps stance feet planted where a cosine sweep makes them slide, and the
-//            constant height keeps them loaded.
-//   swing    back to +d/2 along a cycloid (zero speed at lift-off and touchdown), raised by
-//            lift_m · (1 − cos 2πs)/2.
+//            (r_x, r_y) the foot's default position in the root frame: the displacement a
+//            planted foot has when the body moves at (v, w) (turn_gain scales the w terms).
+//            A constant foot speed keeps stance feet planted where a cosine sweep makes them
+//            slide, and the constant height keeps them loaded.
+//   swing    back to +d/2 along a cycloid (no fore-aft speed at lift-off and touchdown), raised
+//            by lift_m · sin(πs): the foot still comes down at touchdown, so a body a few mm
+//            high or low shifts the touchdown little (open loop, solo12 trot, 16 episodes under
+//            Table I: trot recognised in 20 % with a (1 − cos 2πs)/2 lift, 44 % with sin(πs)).
 //   crouch_m lifts every foot towards its hip (crawl's lowered base).
 //   level    the base's roll and pitch (from its quaternion) raise leg k by Δh_k over an
 //            upright base; its stance foot is lifted by level_gain·Δh_k, which pushes the low
