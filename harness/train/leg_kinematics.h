@@ -39,8 +39,6 @@ class LegChain {
   // the remaining distance to the target, m (what the leg could not reach, or 0).
   double Solve(const Eigen::Vector3d& target_H, Eigen::VectorXd* q) const;
 
-  const std::vector<int>& leg_joints() const { return leg_joints_; }
-
  private:
   struct Link {
     Eigen::Isometry3d X_PL_zero;

@@ -43,7 +43,7 @@ Eigen::VectorXd TgPolicy::CartesianOffsets(double phase, const episode::CommandS
     double ph = phase - p_.shape.phase_offset[k];
     ph -= std::floor(ph);
     // The displacement of a foot planted while the body moves at v and turns at w.
-    const Eigen::Vector2d r = hip_R_[k].head<2>() + foot_default_H_[k].head<2>();
+    const Eigen::Vector2d r = foot_default_R_[k].head<2>();
     Eigen::Vector2d d(p_.tg.step_gain * t_stance * (v - turn * r.y()) + step,
                       p_.tg.step_gain * t_stance * turn * r.x());
     d.x() += (legs_[k].left ? -1.0 : 1.0) * mod[3] * p_.modulation.turn_m;

@@ -154,7 +154,7 @@ TgPolicy::TgPolicy(TgPolicyParams params, const sim::RobotModel& model) : p_(std
       if (j >= 0) joints.push_back(j);
     chains_[k] = LegChain(model, foot, joints);
     foot_default_H_[k] = chains_[k].FootInHip(default_q_);
-    hip_R_[k] = chains_[k].HipInRoot();
+    foot_default_R_[k] = chains_[k].HipInRoot() + foot_default_H_[k];
   }
 }
 
@@ -286,7 +286,7 @@ void TgPolicy::Act(episode::PolicyState& state, const sim::RobotState& observed,
   if (p_.tg.foot_space == FootSpace::kCartesian) {
     const Eigen::RowVector3d z_row = observed.q_WR.toRotationMatrix().row(2);
     for (int k = 0; k < 4; ++k) {
-      const Eigen::Vector3d r = hip_R_[k] + foot_default_H_[k];  // the foot, upright
+      const Eigen::Vector3d& r = foot_default_R_[k];
       tilt.rise_m[k] = z_row.dot(r) - r.z();
     }
   }

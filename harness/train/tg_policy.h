@@ -253,7 +253,7 @@ class TgPolicy : public episode::Policy {
                                    double amplitude, const HipTilt* tilt) const;
   std::array<LegChain, 4> chains_;
   std::array<Eigen::Vector3d, 4> foot_default_H_;  // each foot at the default pose, in H
-  std::array<Eigen::Vector3d, 4> hip_R_;           // each hip frame's origin in the root frame
+  std::array<Eigen::Vector3d, 4> foot_default_R_;  // the same in the root frame (waist at 0)
   Eigen::VectorXd default_q_;
 };
 

@@ -26,6 +26,65 @@ T Field(const nlohmann::ordered_json& j, const char* key, const char* where) {
   }
 }
 
+// Which files carry a field: every one; those since the feedback loops (absent in older files:
+// the default, off); cartesian ones only (required there, never written otherwise).
+enum class Presence { kAlways, kSinceLoops, kCartesian };
+
+template <typename Params>
+struct NumberField {
+  const char* name;
+  double Params::*member;
+  Presence presence;
+};
+
+// In the order files hold them.
+constexpr NumberField<TgParams> kTgFields[] = {
+    {"frequency_hz", &TgParams::frequency_hz, Presence::kAlways},
+    {"stride_rad", &TgParams::stride_rad, Presence::kAlways},
+    {"stride_per_mps", &TgParams::stride_per_mps, Presence::kAlways},
+    {"lift_rad", &TgParams::lift_rad, Presence::kAlways},
+    {"turn_per_radps", &TgParams::turn_per_radps, Presence::kAlways},
+    {"waist_rad", &TgParams::waist_rad, Presence::kAlways},
+    {"crouch_rad", &TgParams::crouch_rad, Presence::kAlways},
+    {"heading_gain", &TgParams::heading_gain, Presence::kSinceLoops},
+    {"speed_kp", &TgParams::speed_kp, Presence::kSinceLoops},
+    {"speed_ki", &TgParams::speed_ki, Presence::kSinceLoops},
+    {"waist_twist_per_radps", &TgParams::waist_twist_per_radps, Presence::kSinceLoops},
+    {"odometry_scale", &TgParams::odometry_scale, Presence::kSinceLoops},
+    {"step_m", &TgParams::step_m, Presence::kCartesian},
+    {"step_gain", &TgParams::step_gain, Presence::kCartesian},
+    {"lift_m", &TgParams::lift_m, Presence::kCartesian},
+    {"turn_gain", &TgParams::turn_gain, Presence::kCartesian},
+    {"crouch_m", &TgParams::crouch_m, Presence::kCartesian},
+    {"level_gain", &TgParams::level_gain, Presence::kCartesian},
+};
+constexpr NumberField<ModulationScales> kModulationFields[] = {
+    {"frequency_hz", &ModulationScales::frequency_hz, Presence::kAlways},
+    {"stride_rad", &ModulationScales::stride_rad, Presence::kAlways},
+    {"lift_rad", &ModulationScales::lift_rad, Presence::kAlways},
+    {"turn_rad", &ModulationScales::turn_rad, Presence::kAlways},
+    {"step_m", &ModulationScales::step_m, Presence::kCartesian},
+    {"lift_m", &ModulationScales::lift_m, Presence::kCartesian},
+    {"turn_m", &ModulationScales::turn_m, Presence::kCartesian},
+};
+
+template <typename Params, size_t N>
+void WriteFields(const Params& p, const NumberField<Params> (&fields)[N], bool cartesian,
+                 nlohmann::ordered_json* j) {
+  for (const auto& f : fields)
+    if (f.presence != Presence::kCartesian || cartesian) (*j)[f.name] = p.*f.member;
+}
+
+template <typename Params, size_t N>
+void ReadFields(const nlohmann::ordered_json& j, const NumberField<Params> (&fields)[N],
+                bool cartesian, const char* where, Params* p) {
+  for (const auto& f : fields) {
+    if (f.presence == Presence::kCartesian && !cartesian) continue;
+    if (f.presence == Presence::kSinceLoops && !j.contains(f.name)) continue;
+    p->*f.member = Field<double>(j, f.name, where);
+  }
+}
+
 }  // namespace
 
 nlohmann::ordered_json TgParamsToJson(const TgPolicyParams& p) {
@@ -36,35 +95,11 @@ nlohmann::ordered_json TgParamsToJson(const TgPolicyParams& p) {
   j["joint_order"] = p.joint_order;
   j["gait_shape"] = {{"phase_offset_cycle", p.shape.phase_offset},
                      {"duty_factor", p.shape.duty_factor}};
-  j["tg"] = {{"foot_space", ToString(p.tg.foot_space)},
-             {"frequency_hz", p.tg.frequency_hz},
-             {"stride_rad", p.tg.stride_rad},
-             {"stride_per_mps", p.tg.stride_per_mps},
-             {"lift_rad", p.tg.lift_rad},
-             {"turn_per_radps", p.tg.turn_per_radps},
-             {"waist_rad", p.tg.waist_rad},
-             {"crouch_rad", p.tg.crouch_rad},
-             {"heading_gain", p.tg.heading_gain},
-             {"speed_kp", p.tg.speed_kp},
-             {"speed_ki", p.tg.speed_ki},
-             {"waist_twist_per_radps", p.tg.waist_twist_per_radps},
-             {"odometry_scale", p.tg.odometry_scale}};
-  j["modulation"] = {{"frequency_hz", p.modulation.frequency_hz},
-                     {"stride_rad", p.modulation.stride_rad},
-                     {"lift_rad", p.modulation.lift_rad},
-                     {"turn_rad", p.modulation.turn_rad}};
-  if (p.tg.foot_space == FootSpace::kCartesian) {
-    j["tg"]["step_m"] = p.tg.step_m;
-    j["tg"]["step_gain"] = p.tg.step_gain;
-    j["tg"]["lift_m"] = p.tg.lift_m;
-    j["tg"]["turn_gain"] = p.tg.turn_gain;
-    j["tg"]["crouch_m"] = p.tg.crouch_m;
-    j["tg"]["level_gain"] = p.tg.level_gain;
-
-    j["modulation"]["step_m"] = p.modulation.step_m;
-    j["modulation"]["lift_m"] = p.modulation.lift_m;
-    j["modulation"]["turn_m"] = p.modulation.turn_m;
-  }
+  const bool cartesian = p.tg.foot_space == FootSpace::kCartesian;
+  j["tg"] = {{"foot_space", ToString(p.tg.foot_space)}};
+  WriteFields(p.tg, kTgFields, cartesian, &j["tg"]);
+  j["modulation"] = nlohmann::ordered_json::object();
+  WriteFields(p.modulation, kModulationFields, cartesian, &j["modulation"]);
   j["feedback_scale_rad"] = p.feedback_scale_rad;
   std::vector<double> m;
   for (int r = 0; r < p.feedback.rows(); ++r)
@@ -89,27 +124,7 @@ TgPolicyParams TgParamsFromJson(const nlohmann::ordered_json& j) {
   std::copy(off.begin(), off.end(), p.shape.phase_offset.begin());
   p.shape.duty_factor = Field<double>(gs, "duty_factor", "gait_shape");
   const auto& tg = j.at("tg");
-  p.tg.frequency_hz = Field<double>(tg, "frequency_hz", "tg");
-  p.tg.stride_rad = Field<double>(tg, "stride_rad", "tg");
-  p.tg.stride_per_mps = Field<double>(tg, "stride_per_mps", "tg");
-  p.tg.lift_rad = Field<double>(tg, "lift_rad", "tg");
-  p.tg.turn_per_radps = Field<double>(tg, "turn_per_radps", "tg");
-  p.tg.waist_rad = Field<double>(tg, "waist_rad", "tg");
-  p.tg.crouch_rad = Field<double>(tg, "crouch_rad", "tg");
-  // Feedback loops added after the first policies were shipped: absent means off.
-  if (tg.contains("heading_gain")) p.tg.heading_gain = Field<double>(tg, "heading_gain", "tg");
-  if (tg.contains("speed_kp")) p.tg.speed_kp = Field<double>(tg, "speed_kp", "tg");
-  if (tg.contains("speed_ki")) p.tg.speed_ki = Field<double>(tg, "speed_ki", "tg");
-  if (tg.contains("odometry_scale"))
-    p.tg.odometry_scale = Field<double>(tg, "odometry_scale", "tg");
-  if (tg.contains("waist_twist_per_radps"))
-    p.tg.waist_twist_per_radps = Field<double>(tg, "waist_twist_per_radps", "tg");
-  const auto& mod = j.at("modulation");
-  p.modulation.frequency_hz = Field<double>(mod, "frequency_hz", "modulation");
-  p.modulation.stride_rad = Field<double>(mod, "stride_rad", "modulation");
-  p.modulation.lift_rad = Field<double>(mod, "lift_rad", "modulation");
-  p.modulation.turn_rad = Field<double>(mod, "turn_rad", "modulation");
-  // Cartesian foot space came later still: files without it are joint space.
+  // Files from before the cartesian foot space have no foot_space: joint space.
   if (tg.contains("foot_space")) {
     try {
       p.tg.foot_space = ParseFootSpace(Field<std::string>(tg, "foot_space", "tg"));
@@ -117,17 +132,9 @@ TgPolicyParams TgParamsFromJson(const nlohmann::ordered_json& j) {
       throw std::runtime_error(std::string("tg policy: tg.foot_space: ") + e.what());
     }
   }
-  if (p.tg.foot_space == FootSpace::kCartesian) {
-    p.tg.step_m = Field<double>(tg, "step_m", "tg");
-    p.tg.step_gain = Field<double>(tg, "step_gain", "tg");
-    p.tg.lift_m = Field<double>(tg, "lift_m", "tg");
-    p.tg.turn_gain = Field<double>(tg, "turn_gain", "tg");
-    p.tg.crouch_m = Field<double>(tg, "crouch_m", "tg");
-    p.tg.level_gain = Field<double>(tg, "level_gain", "tg");
-    p.modulation.step_m = Field<double>(mod, "step_m", "modulation");
-    p.modulation.lift_m = Field<double>(mod, "lift_m", "modulation");
-    p.modulation.turn_m = Field<double>(mod, "turn_m", "modulation");
-  }
+  const bool cartesian = p.tg.foot_space == FootSpace::kCartesian;
+  ReadFields(tg, kTgFields, cartesian, "tg", &p.tg);
+  ReadFields(j.at("modulation"), kModulationFields, cartesian, "modulation", &p.modulation);
   p.feedback_scale_rad = Field<double>(j, "feedback_scale_rad", "");
   const auto& fb = j.at("feedback");
   const int rows = Field<int>(fb, "rows", "feedback"), cols = Field<int>(fb, "cols", "feedback");
