@@ -88,16 +88,19 @@ TgPolicyParams DefaultTgParams(const sim::RobotModel& model, Gait gait, FootSpac
     // feet planted the odometry reads low (solo12 trot made 0.63 m/s at scale 1.1, 0.80 at 0.9);
     // a 2 Hz crawl needs 0.23 m strides for 0.6 m/s, at 2.5 Hz it kept all 16 up and was
     // recognised as a walk in 12. Legs without HAA cannot follow the planted-foot turn (twice
-    // its split still left solo9 trot 0.22 rad/s short); the joint-space split turns them, and
-    // after training 0.3 rad per rad/s kept more of them up than 0.4 (94 against 88 % of 50
-    // held-out turning episodes on solo9 trot, yaw-rate error 0.041 against 0.065 rad/s).
+    // its split still left solo9 trot 0.22 rad/s short); the joint-space split turns them by
+    // letting the feet slide, and a sliding trot rolls over onto one foot. The trot policies
+    // trained with 0.3 rad per rad/s, rerun with the split alone changed (100 held-out turning
+    // episodes each at 0.3 / 0.2 / 0.15 / 0.1 / 0): solo8 survived 87 / 95 / 99 / 99 / 100 % with
+    // yaw-rate errors 0.045 / 0.054 / 0.054 / 0.081 / 0.206 rad/s; solo9 88 / 100 / 100 / 100 /
+    // 100 % with 0.038 / 0.043 / 0.048 / 0.072 / 0.312. The heading loop makes up the rest.
     p.tg.speed_kp = 0.5;
     p.tg.speed_ki = 1.0;
     p.tg.odometry_scale = 1.15;
     p.tg.lift_m = 0.05;
     p.tg.turn_gain = 1.0;
     const bool has_haa = model.JointIndex("FL_HAA") >= 0;
-    if (!has_haa) p.tg.turn_per_radps = 0.3;
+    if (!has_haa) p.tg.turn_per_radps = 0.15;
     if (gait == Gait::kCrawl) {
       p.tg.frequency_hz = 2.5;
       p.tg.crouch_m = 0.04;
