@@ -182,6 +182,9 @@ TgPolicyParams DefaultTgParams(const sim::RobotModel& model, Gait gait,
                                FootSpace space = FootSpace::kJoint);
 
 nlohmann::ordered_json TgParamsToJson(const TgPolicyParams& p);
+// Sets the TG parameter that policy files call tg.<name> (a number; not foot_space); throws
+// std::invalid_argument listing the names for any other.
+void SetTgParam(TgParams* tg, const std::string& name, double value);
 // Throws std::runtime_error naming the field on a malformed file.
 TgPolicyParams TgParamsFromJson(const nlohmann::ordered_json& j);
 void SaveTgPolicy(const TgPolicyParams& p, const std::filesystem::path& file);

@@ -41,6 +41,7 @@ Json TrainConfigToJson(const TrainConfig& c) {
   j["kd_Nm_s_per_rad"] = c.kd_Nm_s_per_rad;
   j["feedback_scale_rad"] = c.feedback_scale_rad;
   j["tg_scale"] = c.tg_scale;
+  if (!c.tg_init.empty()) j["tg_init"] = c.tg_init;
   return j;
 }
 
@@ -50,7 +51,7 @@ TrainConfig TrainConfigFromJson(const Json& j) {
   // The keys are those TrainConfigToJson writes, so the two cannot drift apart.
   static const Json known = TrainConfigToJson(TrainConfig{});
   for (auto it = j.begin(); it != j.end(); ++it)
-    if (!known.contains(it.key()))
+    if (!known.contains(it.key()) && it.key() != "tg_init")
       throw std::invalid_argument("train config: unknown key '" + it.key() + "'");
   try {
     c.robot = j.value("robot", c.robot);
@@ -91,6 +92,15 @@ TrainConfig TrainConfigFromJson(const Json& j) {
                                     std::to_string(kNumTgParams) + " values, got " +
                                     std::to_string(v.size()));
       std::copy(v.begin(), v.end(), c.tg_scale.begin());
+    }
+    if (j.contains("tg_init")) {
+      c.tg_init = j["tg_init"].get<std::map<std::string, double>>();
+      TgParams check;
+      try {
+        for (const auto& [name, value] : c.tg_init) SetTgParam(&check, name, value);
+      } catch (const std::invalid_argument& e) {
+        throw std::invalid_argument(std::string("train config: tg_init: ") + e.what());
+      }
     }
   } catch (const nlohmann::json::exception& e) {
     throw std::invalid_argument(std::string("train config: ") + e.what());

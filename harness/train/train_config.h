@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cstdint>
+#include <map>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -45,6 +46,10 @@ struct TrainConfig {
   // Cartesian: the same but step_m (m), step_gain, lift_m (m), turn_gain, and the speed gains in
   // m/s per m/s and m/s per m.
   std::array<double, kNumTgParams> tg_scale{1.0, 0.2, 0.3, 0.3, 0.3, 0.2, 1.0, 0.1, 0.3, 0.5, 0.2};
+  // TG parameters (by their policy-file names, tg.<name>) that replace DefaultTgParams' values
+  // before θ is added: where the defaults do not suit one robot and gait. Written to config.json
+  // only when set, so configurations without it keep their text.
+  std::map<std::string, double> tg_init;
 };
 nlohmann::ordered_json TrainConfigToJson(const TrainConfig& c);
 // Keys missing from `j` keep the defaults; unknown keys throw std::invalid_argument.

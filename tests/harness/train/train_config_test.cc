@@ -58,5 +58,27 @@ TEST(TrainConfig, BadValuesAreRejected) {
   }
 }
 
+// tg_init replaces TG defaults by name; it is written only when set, and a wrong name is an
+// error that lists the right ones.
+TEST(TrainConfig, TgInitRoundTripsAndNamesTheParameters) {
+  EXPECT_FALSE(TrainConfigToJson(TrainConfig{}).contains("tg_init"));
+  TrainConfig c;
+  c.tg_init = {{"turn_per_radps", 0.2}, {"lift_m", 0.04}};
+  const auto j = TrainConfigToJson(c);
+  EXPECT_EQ(TrainConfigFromJson(j).tg_init, c.tg_init);
+  auto bad = j;
+  bad["tg_init"] = {{"turn_per_rad", 0.2}};
+  try {
+    TrainConfigFromJson(bad);
+    FAIL() << "no error for an unknown tg_init name";
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("turn_per_rad'"), std::string::npos) << what;
+    EXPECT_NE(what.find("turn_per_radps"), std::string::npos) << what;
+  }
+  bad["tg_init"] = {{"lift_m", "high"}};
+  EXPECT_THROW(TrainConfigFromJson(bad), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace solobench::train

@@ -51,6 +51,22 @@ TEST(Trainer, ThetaMapsOntoTheFootSpacesParameters) {
   EXPECT_NEAR(cart.tg.frequency_hz - cart0.tg.frequency_hz, c.tg_scale[0] * 0.1, 1e-12);
 }
 
+// tg_init replaces a default before θ is added.
+TEST(Trainer, TgInitReplacesTheDefaultUnderTheta) {
+  TrainConfig c = Tiny();
+  c.foot_space = "cartesian";
+  c.tg_init = {{"turn_per_radps", 0.2}, {"frequency_hz", 3.0}};
+  const sim::RobotModel m = sim::LoadRobotModel(kRobots, c.robot);
+  Eigen::VectorXd theta = Eigen::VectorXd::Zero(ThetaSize(m));
+  theta[0] = 0.1;
+  const int in = ActorObsDim(m.num_dofs()) + kPhaseFeatures;
+  const TgPolicyParams p =
+      ParamsFromTheta(c, m, theta, Eigen::VectorXd::Zero(in), Eigen::VectorXd::Ones(in));
+  EXPECT_EQ(p.tg.turn_per_radps, 0.2);
+  EXPECT_NEAR(p.tg.frequency_hz, 3.0 + c.tg_scale[0] * 0.1, 1e-12);
+  EXPECT_EQ(p.tg.lift_m, DefaultTgParams(m, Gait::kTrot, FootSpace::kCartesian).tg.lift_m);
+}
+
 TEST(Trainer, SameSeedSameParametersWithOneAndTwoThreads) {
   TrainConfig c = Tiny();
   c.threads = 1;
