@@ -41,6 +41,7 @@ Json TrainConfigToJson(const TrainConfig& c) {
   j["kd_Nm_s_per_rad"] = c.kd_Nm_s_per_rad;
   j["feedback_scale_rad"] = c.feedback_scale_rad;
   j["tg_scale"] = c.tg_scale;
+  if (c.eval_s != 0) j["eval_s"] = c.eval_s;
   if (!c.tg_init.empty()) j["tg_init"] = c.tg_init;
   return j;
 }
@@ -51,7 +52,7 @@ TrainConfig TrainConfigFromJson(const Json& j) {
   // The keys are those TrainConfigToJson writes, so the two cannot drift apart.
   static const Json known = TrainConfigToJson(TrainConfig{});
   for (auto it = j.begin(); it != j.end(); ++it)
-    if (!known.contains(it.key()) && it.key() != "tg_init")
+    if (!known.contains(it.key()) && it.key() != "tg_init" && it.key() != "eval_s")
       throw std::invalid_argument("train config: unknown key '" + it.key() + "'");
   try {
     c.robot = j.value("robot", c.robot);
@@ -80,6 +81,7 @@ TrainConfig TrainConfigFromJson(const Json& j) {
     c.decimation = j.value("decimation", c.decimation);
     c.eval_every = j.value("eval_every", c.eval_every);
     c.eval_episodes = j.value("eval_episodes", c.eval_episodes);
+    c.eval_s = j.value("eval_s", c.eval_s);
     c.checkpoint_every = j.value("checkpoint_every", c.checkpoint_every);
     c.obs_min_std = j.value("obs_min_std", c.obs_min_std);
     c.kp_Nm_per_rad = j.value("kp_Nm_per_rad", c.kp_Nm_per_rad);
@@ -108,6 +110,7 @@ TrainConfig TrainConfigFromJson(const Json& j) {
   ValidateArsConfig(c.ars);
   ParseGait(c.gait);
   if (!(c.rollout_s > 0)) throw std::invalid_argument("train config: rollout_s must be > 0");
+  if (!(c.eval_s >= 0)) throw std::invalid_argument("train config: eval_s must be >= 0");
   if (c.iterations < 0) throw std::invalid_argument("train config: iterations must be >= 0");
   if (c.eval_every < 1 || c.checkpoint_every < 1 || c.eval_episodes < 0)
     throw std::invalid_argument("train config: eval_every, checkpoint_every >= 1");

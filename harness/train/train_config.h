@@ -36,6 +36,9 @@ struct TrainConfig {
   int decimation = 20;
   int eval_every = 10;
   int eval_episodes = 4;
+  // Length of the evaluation episodes that pick the best iteration, s; 0: rollout_s. Longer
+  // ones see the falls that come after a rollout would have ended. Written only when set.
+  double eval_s = 0;
   int checkpoint_every = 10;
   double obs_min_std = 0.01;
   double kp_Nm_per_rad = 20, kd_Nm_s_per_rad = 0.5;

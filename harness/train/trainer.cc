@@ -336,11 +336,12 @@ TrainResult Train(const TrainConfig& c, const std::filesystem::path& robots_dir,
     if (c.eval_episodes > 0 && (res.iteration % c.eval_every == 0 || last)) {
       const Eigen::VectorXd m2 = res.stat.Mean(), s2 = res.stat.Std(c.obs_min_std);
       const TgPolicy policy(ParamsFromTheta(c, model, res.theta, m2, s2), model);
+      const double eval_s = c.eval_s > 0 ? c.eval_s : c.rollout_s;
       std::vector<RolloutResult> ev(c.eval_episodes);
       ParallelFor(c.eval_episodes, c.threads, [&](int e) {
         const uint64_t seed = sim::DeriveSeed({c.seed, kEvalStream, static_cast<uint64_t>(e)});
-        ev[e] = Rollout(model, policy, sim_spec, seed, DrawCommand(c, seed), c.rollout_s, c.reward,
-                        false);
+        ev[e] =
+            Rollout(model, policy, sim_spec, seed, DrawCommand(c, seed), eval_s, c.reward, false);
       });
       double sum = 0, alive = 0;
       for (const auto& r : ev) {

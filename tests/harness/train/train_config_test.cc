@@ -80,5 +80,15 @@ TEST(TrainConfig, TgInitRoundTripsAndNamesTheParameters) {
   EXPECT_THROW(TrainConfigFromJson(bad), std::invalid_argument);
 }
 
+TEST(TrainConfig, EvalLengthIsWrittenOnlyWhenSet) {
+  EXPECT_FALSE(TrainConfigToJson(TrainConfig{}).contains("eval_s"));
+  TrainConfig c;
+  c.eval_s = 15;
+  EXPECT_EQ(TrainConfigFromJson(TrainConfigToJson(c)).eval_s, 15.0);
+  auto bad = TrainConfigToJson(c);
+  bad["eval_s"] = -1.0;
+  EXPECT_THROW(TrainConfigFromJson(bad), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace solobench::train

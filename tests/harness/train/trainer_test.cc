@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace solobench::train {
 namespace {
 
@@ -95,6 +97,24 @@ TEST(Trainer, CartesianRunIsDeterministicAcrossThreads) {
   EXPECT_EQ(a.theta, b.theta);
   EXPECT_EQ(a.best_eval, b.best_eval);
   EXPECT_EQ(LoadTgPolicy(dir / "policy.json").tg.foot_space, FootSpace::kCartesian);
+}
+
+// Evaluation episodes run eval_s, not rollout_s; the training itself is unchanged.
+TEST(Trainer, EvaluationEpisodesRunEvalS) {
+  TrainConfig c = Tiny();
+  c.threads = 1;
+  const TrainResult a = Train(c, kRobots, Dir("eval_a"), false, nullptr);
+  c.eval_s = 2 * c.rollout_s;
+  const TrainResult b = Train(c, kRobots, Dir("eval_b"), false, nullptr);
+  EXPECT_EQ(a.theta, b.theta);
+  ASSERT_FALSE(a.curve.empty());
+  const CurveRow& ra = a.curve.back();
+  const CurveRow& rb = b.curve.back();
+  ASSERT_TRUE(std::isfinite(ra.eval_reward));
+  // A standing start survives both lengths, and the reward per step is positive: twice the
+  // steps earn more.
+  EXPECT_EQ(ra.eval_survival, 1.0);
+  EXPECT_GT(rb.eval_reward, 1.5 * ra.eval_reward);
 }
 
 TEST(Trainer, PolicyCarriesTheCallersProvenanceAndTheLastCurveRow) {
