@@ -119,8 +119,7 @@ struct TgParams {
   double odometry_scale = 1;     // leg-odometry speed → base speed
   double waist_twist_per_radps = 0;  // static waist twist, rad per rad/s of turn signal
   // Cartesian foot space only (the joint-space stride, lift and crouch are unused there, and so
-  // is turn_per_radps on legs with HAA;
-  // speed_kp is then m/s per m/s and speed_ki m/s per m).
+  // is turn_per_radps on legs with HAA; speed_kp is then m/s per m/s and speed_ki m/s per m).
   double step_m = 0;      // stance displacement added at any command, m
   double step_gain = 1;   // times the kinematic stance displacement
   double lift_m = 0.05;   // swing height, m

@@ -88,14 +88,14 @@ void ReadFields(const nlohmann::ordered_json& j, const NumberField<Params> (&fie
 }  // namespace
 
 void SetTgParam(TgParams* tg, const std::string& name, double value) {
-  std::string names;
   for (const auto& f : kTgFields) {
     if (name == f.name) {
       tg->*f.member = value;
       return;
     }
-    names += names.empty() ? f.name : std::string(", ") + f.name;
   }
+  std::string names;
+  for (const auto& f : kTgFields) names += names.empty() ? f.name : std::string(", ") + f.name;
   throw std::invalid_argument("unknown tg parameter '" + name + "' (allowed: " + names + ")");
 }
 

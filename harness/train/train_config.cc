@@ -49,10 +49,16 @@ Json TrainConfigToJson(const TrainConfig& c) {
 TrainConfig TrainConfigFromJson(const Json& j) {
   TrainConfig c;
   if (!j.is_object()) throw std::invalid_argument("train config must be a JSON object");
-  // The keys are those TrainConfigToJson writes, so the two cannot drift apart.
-  static const Json known = TrainConfigToJson(TrainConfig{});
+  // The keys are those TrainConfigToJson writes, the optional ones set, so the two cannot
+  // drift apart.
+  static const Json known = [] {
+    TrainConfig all;
+    all.eval_s = 1;
+    all.tg_init = {{"frequency_hz", 0}};
+    return TrainConfigToJson(all);
+  }();
   for (auto it = j.begin(); it != j.end(); ++it)
-    if (!known.contains(it.key()) && it.key() != "tg_init" && it.key() != "eval_s")
+    if (!known.contains(it.key()))
       throw std::invalid_argument("train config: unknown key '" + it.key() + "'");
   try {
     c.robot = j.value("robot", c.robot);
