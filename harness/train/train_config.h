@@ -7,12 +7,14 @@
 #include <array>
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
 #include "harness/train/ars.h"
 #include "harness/train/reward.h"
+#include "harness/train/tg_policy.h"
 
 namespace solobench::train {
 
@@ -53,6 +55,12 @@ struct TrainConfig {
   // before θ is added: where the defaults do not suit one robot and gait. Written to config.json
   // only when set, so configurations without it keep their text.
   std::map<std::string, double> tg_init;
+  // Replaces the gait's fixed TG schedule (GaitShapeFor): per-foot phase lag behind FL in
+  // cycles (FL, FR, HL, HR; each in [0, 1), FL's 0) and the duty factor (0.05–0.95). For a
+  // gait whose feet do not land when the schedule puts them down: the body's own pitching
+  // lands solo8's hind pair early in a bound. The gait metric judges the contacts, not the
+  // schedule. Written to config.json only when set.
+  std::optional<GaitShape> gait_shape;
 };
 nlohmann::ordered_json TrainConfigToJson(const TrainConfig& c);
 // Keys missing from `j` keep the defaults; unknown keys throw std::invalid_argument.

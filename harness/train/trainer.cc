@@ -140,6 +140,7 @@ TgPolicyParams ParamsFromTheta(const TrainConfig& c, const sim::RobotModel& mode
   const FootSpace space = ParseFootSpace(c.foot_space);
   TgPolicyParams p = DefaultTgParams(model, ParseGait(c.gait), space);
   for (const auto& [name, value] : c.tg_init) SetTgParam(&p.tg, name, value);
+  if (c.gait_shape) p.shape = *c.gait_shape;
   const auto& s = c.tg_scale;
   p.tg.frequency_hz += s[0] * theta[0];
   if (space == FootSpace::kCartesian) {

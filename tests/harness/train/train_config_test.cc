@@ -90,5 +90,33 @@ TEST(TrainConfig, EvalLengthIsWrittenOnlyWhenSet) {
   EXPECT_THROW(TrainConfigFromJson(bad), std::invalid_argument);
 }
 
+TEST(TrainConfig, GaitShapeRoundTripsAndIsChecked) {
+  EXPECT_FALSE(TrainConfigToJson(TrainConfig{}).contains("gait_shape"));
+  TrainConfig c;
+  c.gait_shape = GaitShape{{0.0, 0.0, 0.6, 0.6}, 0.55};
+  const auto j = TrainConfigToJson(c);
+  const TrainConfig back = TrainConfigFromJson(j);
+  ASSERT_TRUE(back.gait_shape.has_value());
+  EXPECT_EQ(back.gait_shape->phase_offset, c.gait_shape->phase_offset);
+  EXPECT_EQ(back.gait_shape->duty_factor, 0.55);
+  const auto rejects = [&](const nlohmann::ordered_json& shape, const std::string& needle) {
+    auto bad = j;
+    bad["gait_shape"] = shape;
+    try {
+      TrainConfigFromJson(bad);
+      ADD_FAILURE() << "no error for " << shape.dump();
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    }
+  };
+  rejects({{"phase_offset", {0.0, 0.0, 0.6}}, {"duty_factor", 0.6}}, "4 values");
+  rejects({{"phase_offset", {0.0, 0.0, 1.0, 0.5}}, {"duty_factor", 0.6}}, "[0, 1)");
+  rejects({{"phase_offset", {0.1, 0.0, 0.5, 0.5}}, {"duty_factor", 0.6}}, "(FL) must be 0");
+  rejects({{"phase_offset", {0.0, 0.0, 0.5, 0.5}}, {"duty_factor", 1.0}}, "duty_factor");
+  rejects({{"phase_offset", {0.0, 0.0, 0.5, 0.5}}}, "phase_offset and duty_factor");
+  rejects({{"phase_offset", {0.0, 0.0, 0.5, 0.5}}, {"duty_factor", 0.6}, {"duty", 0.6}},
+          "phase_offset and duty_factor");
+}
+
 }  // namespace
 }  // namespace solobench::train

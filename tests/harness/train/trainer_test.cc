@@ -69,6 +69,26 @@ TEST(Trainer, TgInitReplacesTheDefaultUnderTheta) {
   EXPECT_EQ(p.tg.lift_m, DefaultTgParams(m, Gait::kTrot, FootSpace::kCartesian).tg.lift_m);
 }
 
+TEST(Trainer, GaitShapeReplacesTheGaitsSchedule) {
+  TrainConfig c = Tiny();
+  c.gait = "leap";
+  const sim::RobotModel m = sim::LoadRobotModel(kRobots, c.robot);
+  const Eigen::VectorXd theta = Eigen::VectorXd::Zero(ThetaSize(m));
+  const int in = ActorObsDim(m.num_dofs()) + kPhaseFeatures;
+  const Eigen::VectorXd mean = Eigen::VectorXd::Zero(in), std = Eigen::VectorXd::Ones(in);
+  const GaitShape leap = GaitShapeFor(Gait::kLeap);
+  EXPECT_EQ(ParamsFromTheta(c, m, theta, mean, std).shape.phase_offset, leap.phase_offset);
+  c.gait_shape = GaitShape{{0.0, 0.0, 0.6, 0.6}, 0.5};
+  const TgPolicyParams p = ParamsFromTheta(c, m, theta, mean, std);
+  EXPECT_EQ(p.shape.phase_offset, c.gait_shape->phase_offset);
+  EXPECT_EQ(p.shape.duty_factor, 0.5);
+  // The policy file carries the schedule, so the shipped policy runs it.
+  const auto file = Dir("shape") / "policy.json";
+  std::filesystem::create_directories(file.parent_path());
+  SaveTgPolicy(p, file);
+  EXPECT_EQ(LoadTgPolicy(file).shape.phase_offset, c.gait_shape->phase_offset);
+}
+
 TEST(Trainer, SameSeedSameParametersWithOneAndTwoThreads) {
   TrainConfig c = Tiny();
   c.threads = 1;
