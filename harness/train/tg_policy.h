@@ -99,6 +99,12 @@ struct GaitShape {
 // diagonal and the swing feet strike early, which blurs the contact pattern); crawl: four-beat
 // walk FL 0, HR 0.25, FR 0.5, HL 0.75 (lateral sequence) with duty 0.75.
 GaitShape GaitShapeFor(Gait gait);
+// The "gait_shape" object of policy files and training configs:
+// {"phase_offset_cycle": [FL, FR, HL, HR], "duty_factor": d}.
+nlohmann::ordered_json GaitShapeToJson(const GaitShape& shape);
+// Throws std::invalid_argument saying what is wrong: other keys, not four lags, a lag outside
+// [0, 1) cycles, FL's lag not 0, or a duty factor outside [0.05, 0.95].
+GaitShape GaitShapeFromJson(const nlohmann::ordered_json& j);
 
 enum class FootSpace { kJoint, kCartesian };
 const char* ToString(FootSpace space);              // "joint", "cartesian"

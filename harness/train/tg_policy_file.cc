@@ -99,14 +99,39 @@ void SetTgParam(TgParams* tg, const std::string& name, double value) {
   throw std::invalid_argument("unknown tg parameter '" + name + "' (allowed: " + names + ")");
 }
 
+nlohmann::ordered_json GaitShapeToJson(const GaitShape& shape) {
+  return {{"phase_offset_cycle", shape.phase_offset}, {"duty_factor", shape.duty_factor}};
+}
+
+GaitShape GaitShapeFromJson(const nlohmann::ordered_json& j) {
+  if (!j.is_object() || j.size() != 2 || !j.contains("phase_offset_cycle") ||
+      !j.contains("duty_factor") || !j["duty_factor"].is_number())
+    throw std::invalid_argument("must be an object with phase_offset_cycle and duty_factor");
+  GaitShape g;
+  const auto& lags = j["phase_offset_cycle"];
+  if (!lags.is_array() || lags.size() != g.phase_offset.size())
+    throw std::invalid_argument("phase_offset_cycle must hold 4 values (FL, FR, HL, HR)");
+  for (size_t k = 0; k < g.phase_offset.size(); ++k) {
+    if (!lags[k].is_number())
+      throw std::invalid_argument("phase_offset_cycle must hold 4 values (FL, FR, HL, HR)");
+    g.phase_offset[k] = lags[k].get<double>();
+    if (!(g.phase_offset[k] >= 0 && g.phase_offset[k] < 1))
+      throw std::invalid_argument("phase_offset_cycle values must be in [0, 1) cycles");
+  }
+  if (g.phase_offset[0] != 0) throw std::invalid_argument("phase_offset_cycle[0] (FL) must be 0");
+  g.duty_factor = j["duty_factor"].get<double>();
+  if (!(g.duty_factor >= 0.05 && g.duty_factor <= 0.95))
+    throw std::invalid_argument("duty_factor must be in [0.05, 0.95]");
+  return g;
+}
+
 nlohmann::ordered_json TgParamsToJson(const TgPolicyParams& p) {
   nlohmann::ordered_json j;
   j["format"] = "solobench-tg-policy";
   j["robot"] = p.robot;
   j["gait"] = ToString(p.gait);
   j["joint_order"] = p.joint_order;
-  j["gait_shape"] = {{"phase_offset_cycle", p.shape.phase_offset},
-                     {"duty_factor", p.shape.duty_factor}};
+  j["gait_shape"] = GaitShapeToJson(p.shape);
   const bool cartesian = p.tg.foot_space == FootSpace::kCartesian;
   j["tg"] = {{"foot_space", ToString(p.tg.foot_space)}};
   WriteFields(p.tg, kTgFields, cartesian, &j["tg"]);
@@ -130,11 +155,12 @@ TgPolicyParams TgParamsFromJson(const nlohmann::ordered_json& j) {
   p.robot = Field<std::string>(j, "robot", "");
   p.gait = ParseGait(Field<std::string>(j, "gait", ""));
   p.joint_order = Field<std::vector<std::string>>(j, "joint_order", "");
-  const auto& gs = j.at("gait_shape");
-  const auto off = Field<std::vector<double>>(gs, "phase_offset_cycle", "gait_shape");
-  if (off.size() != 4) throw std::runtime_error("tg policy: gait_shape.phase_offset_cycle: 4");
-  std::copy(off.begin(), off.end(), p.shape.phase_offset.begin());
-  p.shape.duty_factor = Field<double>(gs, "duty_factor", "gait_shape");
+  if (!j.contains("gait_shape")) throw std::runtime_error("tg policy: missing field gait_shape");
+  try {
+    p.shape = GaitShapeFromJson(j["gait_shape"]);
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error(std::string("tg policy: gait_shape: ") + e.what());
+  }
   const auto& tg = j.at("tg");
   // Files from before the cartesian foot space have no foot_space: joint space.
   if (tg.contains("foot_space")) {

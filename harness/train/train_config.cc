@@ -11,30 +11,6 @@ namespace solobench::train {
 
 using Json = nlohmann::ordered_json;
 
-namespace {
-
-GaitShape GaitShapeFromJson(const Json& j) {
-  const std::string where = "train config: gait_shape: ";
-  if (!j.is_object() || j.size() != 2 || !j.contains("phase_offset") || !j.contains("duty_factor"))
-    throw std::invalid_argument(where + "must be an object with phase_offset and duty_factor");
-  GaitShape g;
-  const auto offsets = j["phase_offset"].get<std::vector<double>>();
-  if (offsets.size() != g.phase_offset.size())
-    throw std::invalid_argument(where + "phase_offset must hold 4 values (FL, FR, HL, HR), got " +
-                                std::to_string(offsets.size()));
-  for (double v : offsets)
-    if (!(v >= 0 && v < 1))
-      throw std::invalid_argument(where + "phase_offset values must be in [0, 1) cycles");
-  if (offsets[0] != 0) throw std::invalid_argument(where + "phase_offset[0] (FL) must be 0");
-  std::copy(offsets.begin(), offsets.end(), g.phase_offset.begin());
-  g.duty_factor = j["duty_factor"].get<double>();
-  if (!(g.duty_factor >= 0.05 && g.duty_factor <= 0.95))
-    throw std::invalid_argument(where + "duty_factor must be in [0.05, 0.95]");
-  return g;
-}
-
-}  // namespace
-
 Json TrainConfigToJson(const TrainConfig& c) {
   Json j;
   j["robot"] = c.robot;
@@ -68,9 +44,7 @@ Json TrainConfigToJson(const TrainConfig& c) {
   j["tg_scale"] = c.tg_scale;
   if (c.eval_s != 0) j["eval_s"] = c.eval_s;
   if (!c.tg_init.empty()) j["tg_init"] = c.tg_init;
-  if (c.gait_shape)
-    j["gait_shape"] = {{"phase_offset", c.gait_shape->phase_offset},
-                       {"duty_factor", c.gait_shape->duty_factor}};
+  if (c.gait_shape) j["gait_shape"] = GaitShapeToJson(*c.gait_shape);
   return j;
 }
 
@@ -139,7 +113,13 @@ TrainConfig TrainConfigFromJson(const Json& j) {
         throw std::invalid_argument(std::string("train config: tg_init: ") + e.what());
       }
     }
-    if (j.contains("gait_shape")) c.gait_shape = GaitShapeFromJson(j["gait_shape"]);
+    if (j.contains("gait_shape")) {
+      try {
+        c.gait_shape = GaitShapeFromJson(j["gait_shape"]);
+      } catch (const std::invalid_argument& e) {
+        throw std::invalid_argument(std::string("train config: gait_shape: ") + e.what());
+      }
+    }
   } catch (const nlohmann::json::exception& e) {
     throw std::invalid_argument(std::string("train config: ") + e.what());
   }

@@ -72,6 +72,17 @@ TEST(TgPolicyFile, ErrorsNameTheField) {
   j = good;
   j["feedback"]["rows"] = 3;
   EXPECT_NE(message(j).find("rows × cols"), std::string::npos) << message(j);
+  // The schedule is read as training configs read it (GaitShapeFromJson).
+  j = good;
+  j["gait_shape"]["phase_offset_cycle"] = {0.0, 0.5, 0.5};
+  EXPECT_NE(message(j).find("gait_shape: phase_offset_cycle must hold 4"), std::string::npos)
+      << message(j);
+  j = good;
+  j["gait_shape"]["duty_factor"] = 1.5;
+  EXPECT_NE(message(j).find("gait_shape: duty_factor"), std::string::npos) << message(j);
+  j = good;
+  j.erase("gait_shape");
+  EXPECT_NE(message(j).find("missing field gait_shape"), std::string::npos) << message(j);
   const auto missing = std::filesystem::path(::testing::TempDir()) / "no_such_policy.json";
   EXPECT_THROW(LoadTgPolicy(missing), std::runtime_error);
 }

@@ -109,13 +109,13 @@ TEST(TrainConfig, GaitShapeRoundTripsAndIsChecked) {
       EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
     }
   };
-  rejects({{"phase_offset", {0.0, 0.0, 0.6}}, {"duty_factor", 0.6}}, "4 values");
-  rejects({{"phase_offset", {0.0, 0.0, 1.0, 0.5}}, {"duty_factor", 0.6}}, "[0, 1)");
-  rejects({{"phase_offset", {0.1, 0.0, 0.5, 0.5}}, {"duty_factor", 0.6}}, "(FL) must be 0");
-  rejects({{"phase_offset", {0.0, 0.0, 0.5, 0.5}}, {"duty_factor", 1.0}}, "duty_factor");
-  rejects({{"phase_offset", {0.0, 0.0, 0.5, 0.5}}}, "phase_offset and duty_factor");
-  rejects({{"phase_offset", {0.0, 0.0, 0.5, 0.5}}, {"duty_factor", 0.6}, {"duty", 0.6}},
-          "phase_offset and duty_factor");
+  rejects({{"phase_offset_cycle", {0.0, 0.0, 0.6}}, {"duty_factor", 0.6}}, "4 values");
+  rejects({{"phase_offset_cycle", {0.0, 0.0, 1.0, 0.5}}, {"duty_factor", 0.6}}, "[0, 1)");
+  rejects({{"phase_offset_cycle", {0.1, 0.0, 0.5, 0.5}}, {"duty_factor", 0.6}}, "(FL) must be 0");
+  rejects({{"phase_offset_cycle", {0.0, 0.0, 0.5, 0.5}}, {"duty_factor", 1.0}}, "duty_factor");
+  rejects({{"phase_offset_cycle", {0.0, 0.0, 0.5, 0.5}}}, "phase_offset_cycle and duty_factor");
+  rejects({{"phase_offset_cycle", {0.0, 0.0, 0.5, 0.5}}, {"duty_factor", 0.6}, {"duty", 0.6}},
+          "phase_offset_cycle and duty_factor");
 }
 
 }  // namespace
