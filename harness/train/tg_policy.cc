@@ -195,6 +195,7 @@ Eigen::VectorXd TgPolicy::TgOffsets(double phase, const episode::CommandSample& 
   const double pi = std::numbers::pi;
   const double duty = Clip(p_.shape.duty_factor, 0.05, 0.95);
   const double stride = p_.tg.stride_rad + p_.tg.stride_per_mps * command.vx_m_s +
+                        p_.tg.stride_per_turn_radps * std::abs(command.yaw_rate_rad_s) +
                         mod[1] * p_.modulation.stride_rad + speed_extra;
   const double turn = p_.tg.turn_per_radps * w + mod[3] * p_.modulation.turn_rad;
   const double lift = std::max(0.0, p_.tg.lift_rad + mod[2] * p_.modulation.lift_rad);

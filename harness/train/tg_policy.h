@@ -7,7 +7,8 @@
 //            −A to +A (foot front to back) as −A·cos(π s); swing sweeps it back as +A·cos(π s)
 //            and bends the knee by lift·sin(π s) (HFE follows by half, so the foot rises under
 //            the hip). A = stride_rad + stride_per_mps·vx_cmd + ΔA, minus/plus the turn term
-//            (turn_per_radps·yaw_cmd + Δturn) on the left/right legs. crouch_rad bends every knee
+//            (turn_per_radps·yaw_cmd + Δturn) on the left/right legs, plus
+//            stride_per_turn_radps·|yaw_cmd| on all of them. crouch_rad bends every knee
 //            the same way (crawl's lowered base). The waist (solo9) gets waist_rad·sin(2π φ).
 //   feedback u = M · clip((x − mean) / std, ±5), x = actor observation (base quaternion xyzw 4,
 //            commands vx and yaw rate 2, q − q_default, dq, previous joint targets − q_default;
@@ -124,6 +125,10 @@ struct TgParams {
   double speed_ki = 0;           // stride integral, rad per m of accumulated speed error
   double odometry_scale = 1;     // leg-odometry speed → base speed
   double waist_twist_per_radps = 0;  // static waist twist, rad per rad/s of turn signal
+  // Joint foot space: extra stride on every leg, rad per rad/s of |yaw-rate command|. A turn
+  // splits the stride between the sides and the sliding feet lose speed; a linear feedback term
+  // cannot make it up, since the loss is the same either way round.
+  double stride_per_turn_radps = 0;
   // Cartesian foot space only (the joint-space stride, lift and crouch are unused there, and so
   // is turn_per_radps on legs with HAA; speed_kp is then m/s per m/s and speed_ki m/s per m).
   double step_m = 0;      // stance displacement added at any command, m

@@ -27,8 +27,9 @@ T Field(const nlohmann::ordered_json& j, const char* key, const char* where) {
 }
 
 // Which files carry a field: every one; those since the feedback loops (absent in older files:
-// the default, off); cartesian ones only (required there, never written otherwise).
-enum class Presence { kAlways, kSinceLoops, kCartesian };
+// the default, off); cartesian ones only (required there, never written otherwise); those that
+// set it (written only when not 0, so files without it keep their text).
+enum class Presence { kAlways, kSinceLoops, kCartesian, kWhenSet };
 
 template <typename Params>
 struct NumberField {
@@ -51,6 +52,7 @@ constexpr NumberField<TgParams> kTgFields[] = {
     {"speed_ki", &TgParams::speed_ki, Presence::kSinceLoops},
     {"waist_twist_per_radps", &TgParams::waist_twist_per_radps, Presence::kSinceLoops},
     {"odometry_scale", &TgParams::odometry_scale, Presence::kSinceLoops},
+    {"stride_per_turn_radps", &TgParams::stride_per_turn_radps, Presence::kWhenSet},
     {"step_m", &TgParams::step_m, Presence::kCartesian},
     {"step_gain", &TgParams::step_gain, Presence::kCartesian},
     {"lift_m", &TgParams::lift_m, Presence::kCartesian},
@@ -71,8 +73,11 @@ constexpr NumberField<ModulationScales> kModulationFields[] = {
 template <typename Params, size_t N>
 void WriteFields(const Params& p, const NumberField<Params> (&fields)[N], bool cartesian,
                  nlohmann::ordered_json* j) {
-  for (const auto& f : fields)
-    if (f.presence != Presence::kCartesian || cartesian) (*j)[f.name] = p.*f.member;
+  for (const auto& f : fields) {
+    if (f.presence == Presence::kCartesian && !cartesian) continue;
+    if (f.presence == Presence::kWhenSet && p.*f.member == 0) continue;
+    (*j)[f.name] = p.*f.member;
+  }
 }
 
 template <typename Params, size_t N>
@@ -80,7 +85,9 @@ void ReadFields(const nlohmann::ordered_json& j, const NumberField<Params> (&fie
                 bool cartesian, const char* where, Params* p) {
   for (const auto& f : fields) {
     if (f.presence == Presence::kCartesian && !cartesian) continue;
-    if (f.presence == Presence::kSinceLoops && !j.contains(f.name)) continue;
+    if ((f.presence == Presence::kSinceLoops || f.presence == Presence::kWhenSet) &&
+        !j.contains(f.name))
+      continue;
     p->*f.member = Field<double>(j, f.name, where);
   }
 }

@@ -22,6 +22,20 @@ TEST(TgPolicyFile, OlderFilesWithoutTheLoopsLoadWithThemOff) {
   EXPECT_EQ(p.tg.odometry_scale, 1.0);
 }
 
+TEST(TgPolicyFile, TurnStrideIsWrittenOnlyWhenSet) {
+  const sim::RobotModel m = sim::LoadRobotModel(kRobots, "solo8");
+  TgPolicyParams p = DefaultTgParams(m, Gait::kLeap);
+  EXPECT_FALSE(TgParamsToJson(p)["tg"].contains("stride_per_turn_radps"));
+  EXPECT_EQ(TgParamsFromJson(TgParamsToJson(p)).tg.stride_per_turn_radps, 0.0);
+  p.tg.stride_per_turn_radps = 0.123456789;
+  const auto j = TgParamsToJson(p);
+  ASSERT_TRUE(j["tg"].contains("stride_per_turn_radps"));
+  EXPECT_EQ(TgParamsFromJson(j).tg.stride_per_turn_radps, 0.123456789);
+  TgParams tg;
+  SetTgParam(&tg, "stride_per_turn_radps", 0.25);
+  EXPECT_EQ(tg.stride_per_turn_radps, 0.25);
+}
+
 TEST(TgPolicyFile, CartesianRoundTripAndOlderFilesAreJointSpace) {
   const sim::RobotModel m = sim::LoadRobotModel(kRobots, "solo12");
   TgPolicyParams p = DefaultTgParams(m, Gait::kCrawl, FootSpace::kCartesian);

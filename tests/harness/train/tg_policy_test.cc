@@ -62,6 +62,28 @@ TEST(TgPolicy, SwingLiftsTheFootAndStanceSweepsItBack) {
   EXPECT_EQ(off[m.JointIndex("FL_HAA")], 0.0);
 }
 
+TEST(TgPolicy, TurnStrideLengthensEveryLegEitherWayRound) {
+  const sim::RobotModel m = sim::LoadRobotModel(kRobots, "solo8");
+  TgPolicyParams params = DefaultTgParams(m, Gait::kLeap);
+  params.tg.heading_gain = 0;
+  const TgPolicy plain(params, m);
+  params.tg.stride_per_turn_radps = 0.2;
+  const TgPolicy boosted(params, m);
+  // Phase 0: the front pair starts its stance with the HFE at −A, A = stride + the side's split.
+  for (double yaw : {-0.4, 0.4}) {
+    const episode::CommandSample cmd{0.6, yaw};
+    const Eigen::VectorXd a = plain.TgOffsets(0, cmd, Eigen::Vector4d::Zero(), nullptr, nullptr);
+    const Eigen::VectorXd b = boosted.TgOffsets(0, cmd, Eigen::Vector4d::Zero(), nullptr, nullptr);
+    for (const char* leg : {"FL_HFE", "FR_HFE"}) {
+      const int j = m.JointIndex(leg);
+      EXPECT_NEAR(b[j] - a[j], -0.2 * 0.4, 1e-12) << leg << " yaw " << yaw;
+    }
+  }
+  const episode::CommandSample straight{0.6, 0};
+  EXPECT_EQ(boosted.TgOffsets(0, straight, Eigen::Vector4d::Zero(), nullptr, nullptr),
+            plain.TgOffsets(0, straight, Eigen::Vector4d::Zero(), nullptr, nullptr));
+}
+
 TEST(TgPolicy, FileRoundTripAndBackend) {
   const sim::RobotModel m = sim::LoadRobotModel(kRobots, "solo9");
   TgPolicyParams p = DefaultTgParams(m, Gait::kLeap);
