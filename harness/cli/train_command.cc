@@ -68,8 +68,9 @@ int Train(const TrainCliOptions& o, const GlobalOptions& global, const std::stri
             << std::flush;
   reports::RunContext ctx = reports::CollectProvenance(SOLOBENCH_SOURCE_DIR, {});
   if (ctx.git_commit != "unknown") {
-    // Training reads the robot models and its config, never a shipped policy: the policy
-    // folders (its own output among them) do not make the source dirty.
+    // Training reads the robot models and its config, and at most the parent checkpoint its
+    // config names (init_from), whose folder records how that was made: the policy folders (its
+    // own output among them) do not make the source dirty.
     std::vector<std::string> exclude{out.string()};
     const auto robots = std::filesystem::path(SOLOBENCH_SOURCE_DIR) / "robots";
     std::error_code ec;

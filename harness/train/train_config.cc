@@ -45,6 +45,7 @@ Json TrainConfigToJson(const TrainConfig& c) {
   if (c.eval_s != 0) j["eval_s"] = c.eval_s;
   if (!c.tg_init.empty()) j["tg_init"] = c.tg_init;
   if (c.gait_shape) j["gait_shape"] = GaitShapeToJson(*c.gait_shape);
+  if (!c.init_from.empty()) j["init_from"] = c.init_from;
   return j;
 }
 
@@ -58,6 +59,7 @@ TrainConfig TrainConfigFromJson(const Json& j) {
     all.eval_s = 1;
     all.tg_init = {{"frequency_hz", 0}};
     all.gait_shape = GaitShape{};
+    all.init_from = "x";
     return TrainConfigToJson(all);
   }();
   for (auto it = j.begin(); it != j.end(); ++it)
@@ -119,6 +121,11 @@ TrainConfig TrainConfigFromJson(const Json& j) {
       } catch (const std::invalid_argument& e) {
         throw std::invalid_argument(std::string("train config: gait_shape: ") + e.what());
       }
+    }
+    if (j.contains("init_from")) {
+      if (!j["init_from"].is_string() || j["init_from"].get<std::string>().empty())
+        throw std::invalid_argument("train config: init_from must be a checkpoint.json path");
+      c.init_from = j["init_from"].get<std::string>();
     }
   } catch (const nlohmann::json::exception& e) {
     throw std::invalid_argument(std::string("train config: ") + e.what());

@@ -61,6 +61,14 @@ struct TrainConfig {
   // lands solo8's hind pair early in a bound. The gait metric judges the contacts, not the
   // schedule. Written to config.json only when set.
   std::optional<GaitShape> gait_shape;
+  // A trained run's checkpoint.json (path as given, from the working directory) to start from:
+  // its best snapshot's θ and normalizer instead of θ = 0. This run's TG base (DefaultTgParams,
+  // tg_init) is added as usual, so a tg_init that differs from the parent's moves the policy
+  // by that much: how a TG parameter θ does not hold is changed under a trained feedback term
+  // and the feedback retrained around it. The start is evaluated first and competes for the
+  // best snapshot, so the result is never below it on the evaluation episodes. Written only
+  // when set.
+  std::string init_from;
 };
 nlohmann::ordered_json TrainConfigToJson(const TrainConfig& c);
 // Keys missing from `j` keep the defaults; unknown keys throw std::invalid_argument.

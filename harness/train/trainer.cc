@@ -101,6 +101,58 @@ void WriteCurve(const std::vector<CurveRow>& curve, const std::filesystem::path&
   WriteFileAtomic(file, o.str());
 }
 
+// The parent run of config.init_from: its best snapshot's θ, and a normalizer whose mean and
+// standard deviation are that snapshot's, weighted as the parent's final sample count.
+struct Parent {
+  Eigen::VectorXd theta;
+  RunningStat stat;
+  int iteration = 0;
+  double eval_reward = NAN;
+};
+
+Parent LoadParent(const TrainConfig& c, int dim) {
+  const std::string& file = c.init_from;
+  std::ifstream in(file);
+  if (!in) throw std::invalid_argument("init_from: cannot read " + file);
+  Json ck;
+  try {
+    ck = Json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw std::invalid_argument("init_from: " + file + " is not JSON: " + e.what());
+  }
+  if (!ck.is_object() || ck.value("format", "") != "solobench-ars-checkpoint")
+    throw std::invalid_argument("init_from: " + file + " is not a solobench training checkpoint");
+  Parent p;
+  try {
+    const Json& key = ck.at("result_key");
+    for (const char* field : {"robot", "gait", "variant"})
+      if (key.at(field) != TrainConfigToJson(c).at(field))
+        throw std::invalid_argument("init_from: " + file + " was trained for " + field + " " +
+                                    key.at(field).dump() + ", not " +
+                                    TrainConfigToJson(c).at(field).dump());
+    if (key.value("foot_space", "joint") != c.foot_space)
+      throw std::invalid_argument("init_from: " + file + " was trained in foot space " +
+                                  key.value("foot_space", "joint") + ", not " + c.foot_space);
+    const Json& best = ck.at("best");
+    p.theta = JsonVec(best.at("theta"));
+    p.iteration = best.at("iteration").get<int>();
+    p.eval_reward = NumberOrNan(best.at("eval_reward"));
+    const Eigen::VectorXd mean = JsonVec(best.at("mean")), sd = JsonVec(best.at("std"));
+    if (p.theta.size() != dim || mean.size() != sd.size())
+      throw std::invalid_argument("init_from: " + file + " holds " +
+                                  std::to_string(p.theta.size()) + " parameters, expected " +
+                                  std::to_string(dim));
+    const double count = RunningStat::FromJson(ck.at("normalizer")).count;
+    p.stat = RunningStat(static_cast<int>(mean.size()));
+    p.stat.count = count;
+    p.stat.sum = count * mean;
+    p.stat.sum_sq = count * (sd.cwiseProduct(sd) + mean.cwiseProduct(mean));
+  } catch (const nlohmann::json::exception& e) {
+    throw std::invalid_argument("init_from: " + file + ": " + e.what());
+  }
+  return p;
+}
+
 // The fields that decide the result (everything but run length, threads and checkpointing).
 Json ResultKey(const TrainConfig& c) {
   Json j = TrainConfigToJson(c);
@@ -249,6 +301,13 @@ TrainResult Train(const TrainConfig& c, const std::filesystem::path& robots_dir,
   } else if (resume && progress) {
     *progress << "no checkpoint in " << out_dir.string() << ": starting fresh\n";
   }
+  Parent parent;
+  if (!c.init_from.empty()) parent = LoadParent(c, dim);
+  const bool from_parent = res.iteration == 0 && !c.init_from.empty();
+  if (from_parent) {
+    res.theta = parent.theta;
+    res.stat = parent.stat;
+  }
   WriteFileAtomic(out_dir / "config.json", TrainConfigToJson(c).dump(2) + "\n");
 
   const int n_dir = c.ars.num_directions;
@@ -291,6 +350,10 @@ TrainResult Train(const TrainConfig& c, const std::filesystem::path& robots_dir,
         {"eval_reward", NumberOrNull(res.best_eval)},
         {"wall_s", wall_before + elapsed()},
         {"config", TrainConfigToJson(c)}};
+    if (!c.init_from.empty())
+      p.provenance["parent"] = {{"checkpoint", c.init_from},
+                                {"iteration", parent.iteration},
+                                {"eval_reward", NumberOrNull(parent.eval_reward)}};
     for (auto it = provenance.begin(); it != provenance.end(); ++it) p.provenance[it.key()] = *it;
     if (!res.curve.empty())
       p.provenance["final_curve"] = {{"iteration", res.curve.back().iteration},
@@ -298,6 +361,44 @@ TrainResult Train(const TrainConfig& c, const std::filesystem::path& robots_dir,
                                      {"max_reward", res.curve.back().max_reward}};
     SaveTgPolicy(p, out_dir / "policy.json");
   };
+
+  // Runs the held-out evaluation episodes of the current θ into row's eval columns; the best
+  // evaluated snapshot becomes the policy.
+  auto evaluate = [&](CurveRow* row) {
+    const Eigen::VectorXd m2 = res.stat.Mean(), s2 = res.stat.Std(c.obs_min_std);
+    const TgPolicy policy(ParamsFromTheta(c, model, res.theta, m2, s2), model);
+    const double eval_s = c.eval_s > 0 ? c.eval_s : c.rollout_s;
+    std::vector<RolloutResult> ev(c.eval_episodes);
+    ParallelFor(c.eval_episodes, c.threads, [&](int e) {
+      const uint64_t seed = sim::DeriveSeed({c.seed, kEvalStream, static_cast<uint64_t>(e)});
+      ev[e] = Rollout(model, policy, sim_spec, seed, DrawCommand(c, seed), eval_s, c.reward, false);
+    });
+    double sum = 0, alive = 0;
+    for (const auto& r : ev) {
+      sum += r.ret;
+      alive += r.fell ? 0 : 1;
+    }
+    row->eval_reward = sum / c.eval_episodes;
+    row->eval_survival = alive / c.eval_episodes;
+    if (row->eval_reward > res.best_eval) {
+      res.best_eval = row->eval_reward;
+      best_theta = res.theta;
+      best_mean = m2;
+      best_std = s2;
+      best_iteration = res.iteration;
+    }
+  };
+  // A run started from a parent evaluates its start first: the snapshot to beat.
+  if (from_parent && c.eval_episodes > 0) {
+    CurveRow start;
+    evaluate(&start);
+    rollouts_total += c.eval_episodes;
+    if (progress)
+      *progress << "starting from " << c.init_from << " (its iteration " << parent.iteration
+                << "): eval " << start.eval_reward << " (surv "
+                << static_cast<int>(100 * start.eval_survival) << "%)\n"
+                << std::flush;
+  }
 
   while (res.iteration < c.iterations) {
     if (cancel && cancel->load()) break;
@@ -335,30 +436,8 @@ TrainResult Train(const TrainConfig& c, const std::filesystem::path& robots_dir,
 
     const bool last = res.iteration == c.iterations;
     if (c.eval_episodes > 0 && (res.iteration % c.eval_every == 0 || last)) {
-      const Eigen::VectorXd m2 = res.stat.Mean(), s2 = res.stat.Std(c.obs_min_std);
-      const TgPolicy policy(ParamsFromTheta(c, model, res.theta, m2, s2), model);
-      const double eval_s = c.eval_s > 0 ? c.eval_s : c.rollout_s;
-      std::vector<RolloutResult> ev(c.eval_episodes);
-      ParallelFor(c.eval_episodes, c.threads, [&](int e) {
-        const uint64_t seed = sim::DeriveSeed({c.seed, kEvalStream, static_cast<uint64_t>(e)});
-        ev[e] =
-            Rollout(model, policy, sim_spec, seed, DrawCommand(c, seed), eval_s, c.reward, false);
-      });
-      double sum = 0, alive = 0;
-      for (const auto& r : ev) {
-        sum += r.ret;
-        alive += r.fell ? 0 : 1;
-      }
-      row.eval_reward = sum / c.eval_episodes;
-      row.eval_survival = alive / c.eval_episodes;
+      evaluate(&row);
       n_rollouts += c.eval_episodes;
-      if (row.eval_reward > res.best_eval) {
-        res.best_eval = row.eval_reward;
-        best_theta = res.theta;
-        best_mean = m2;
-        best_std = s2;
-        best_iteration = res.iteration;
-      }
     }
     const double it_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t_it).count();

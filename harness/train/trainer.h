@@ -17,7 +17,9 @@
 // Output folder: config.json (every hyperparameter), checkpoint.json (θ, normalizer sums, best
 // snapshot, iteration, curve rows; every checkpoint_every iterations and at the end),
 // learning_curve.csv, policy.json. `resume` continues from checkpoint.json up to
-// config.iterations (which may exceed the checkpointed run's).
+// config.iterations (which may exceed the checkpointed run's). A config with init_from starts
+// from that parent checkpoint's best snapshot instead of θ = 0, and evaluates it before the
+// first iteration (policy provenance: "parent").
 #pragma once
 
 #include <Eigen/Core>

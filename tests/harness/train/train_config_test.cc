@@ -90,6 +90,18 @@ TEST(TrainConfig, EvalLengthIsWrittenOnlyWhenSet) {
   EXPECT_THROW(TrainConfigFromJson(bad), std::invalid_argument);
 }
 
+TEST(TrainConfig, InitFromIsWrittenOnlyWhenSet) {
+  EXPECT_FALSE(TrainConfigToJson(TrainConfig{}).contains("init_from"));
+  TrainConfig c;
+  c.init_from = "robots/solo8/policies/leap/base/checkpoint.json";
+  EXPECT_EQ(TrainConfigFromJson(TrainConfigToJson(c)).init_from, c.init_from);
+  auto bad = TrainConfigToJson(c);
+  bad["init_from"] = "";
+  EXPECT_THROW(TrainConfigFromJson(bad), std::invalid_argument);
+  bad["init_from"] = 3;
+  EXPECT_THROW(TrainConfigFromJson(bad), std::invalid_argument);
+}
+
 TEST(TrainConfig, GaitShapeRoundTripsAndIsChecked) {
   EXPECT_FALSE(TrainConfigToJson(TrainConfig{}).contains("gait_shape"));
   TrainConfig c;

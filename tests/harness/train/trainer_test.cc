@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <vector>
 
 namespace solobench::train {
 namespace {
@@ -171,6 +173,70 @@ TEST(Trainer, ResumeFromACheckpointEqualsAnUninterruptedRun) {
   // A checkpoint made with other settings is refused.
   c.ars.step_size = 0.5;
   EXPECT_THROW(Train(c, kRobots, dir, true, nullptr), std::invalid_argument);
+}
+
+// A run started from a parent's checkpoint begins at the parent's best snapshot: with no
+// iterations its policy is the parent's, the changed tg_init on top.
+TEST(Trainer, InitFromStartsAtTheParentsBestSnapshot) {
+  TrainConfig c = Tiny();
+  c.gait = "leap";
+  c.eval_every = 1;
+  const auto parent_dir = Dir("parent");
+  Train(c, kRobots, parent_dir, false, nullptr);
+  const TgPolicyParams parent = LoadTgPolicy(parent_dir / "policy.json");
+
+  TrainConfig child = c;
+  child.init_from = (parent_dir / "checkpoint.json").string();
+  child.tg_init = {{"stride_per_turn_radps", 0.2}};
+  child.iterations = 0;
+  const auto dir = Dir("child");
+  Train(child, kRobots, dir, false, nullptr);
+  const TgPolicyParams start = LoadTgPolicy(dir / "policy.json");
+  EXPECT_EQ(start.feedback, parent.feedback);
+  EXPECT_EQ(start.tg.frequency_hz, parent.tg.frequency_hz);
+  EXPECT_EQ(start.tg.stride_per_turn_radps, 0.2);
+  EXPECT_EQ(parent.tg.stride_per_turn_radps, 0.0);
+  for (int i = 0; i < start.obs_mean.size(); ++i) {
+    EXPECT_NEAR(start.obs_mean[i], parent.obs_mean[i], 1e-9 * (1 + std::abs(parent.obs_mean[i])));
+    EXPECT_NEAR(start.obs_std[i], parent.obs_std[i], 1e-9 * (1 + parent.obs_std[i]));
+  }
+  EXPECT_EQ(start.provenance.at("iteration"), 0);
+  EXPECT_EQ(start.provenance.at("parent").at("checkpoint"), child.init_from);
+  EXPECT_EQ(start.provenance.at("parent").at("iteration"), parent.provenance.at("iteration"));
+
+  // Iterations go on from there, deterministically, and never below the start's evaluation.
+  child.iterations = 2;
+  const TrainResult a = Train(child, kRobots, Dir("child_a"), false, nullptr);
+  const TrainResult b = Train(child, kRobots, Dir("child_b"), false, nullptr);
+  EXPECT_EQ(a.theta, b.theta);
+  EXPECT_EQ(a.curve.size(), 2u);
+  std::ifstream in(parent_dir / "checkpoint.json");
+  const auto best = nlohmann::ordered_json::parse(in).at("best").at("theta");
+  const std::vector<double> parent_theta = best.get<std::vector<double>>();
+  EXPECT_NE(std::vector<double>(a.theta.data(), a.theta.data() + a.theta.size()), parent_theta);
+  EXPECT_GE(a.best_eval, start.provenance.at("eval_reward").get<double>());
+}
+
+// A parent for another robot, gait or a file that is not a checkpoint is refused.
+TEST(Trainer, InitFromRefusesAParentThatDoesNotFit) {
+  TrainConfig c = Tiny();
+  const auto parent_dir = Dir("parent_trot");
+  Train(c, kRobots, parent_dir, false, nullptr);
+  TrainConfig child = c;
+  child.init_from = (parent_dir / "checkpoint.json").string();
+  child.gait = "leap";
+  EXPECT_THROW(Train(child, kRobots, Dir("misfit_gait"), false, nullptr), std::invalid_argument);
+  child.gait = c.gait;
+  child.robot = "solo9";
+  EXPECT_THROW(Train(child, kRobots, Dir("misfit_robot"), false, nullptr), std::invalid_argument);
+  child.robot = c.robot;
+  child.foot_space = "cartesian";
+  EXPECT_THROW(Train(child, kRobots, Dir("misfit_space"), false, nullptr), std::invalid_argument);
+  child.foot_space = c.foot_space;
+  child.init_from = (parent_dir / "policy.json").string();
+  EXPECT_THROW(Train(child, kRobots, Dir("misfit_file"), false, nullptr), std::invalid_argument);
+  child.init_from = (parent_dir / "missing.json").string();
+  EXPECT_THROW(Train(child, kRobots, Dir("misfit_missing"), false, nullptr), std::invalid_argument);
 }
 
 }  // namespace
