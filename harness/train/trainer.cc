@@ -101,6 +101,17 @@ void WriteCurve(const std::vector<CurveRow>& curve, const std::filesystem::path&
   WriteFileAtomic(file, o.str());
 }
 
+// The fields that decide the result (everything but run length, threads and checkpointing).
+Json ResultKey(const TrainConfig& c) {
+  Json j = TrainConfigToJson(c);
+  j.erase("iterations");
+  j.erase("threads");
+  j.erase("checkpoint_every");
+  // Checkpoints from before the cartesian foot space have no foot_space: joint.
+  if (c.foot_space == "joint") j.erase("foot_space");
+  return j;
+}
+
 // The parent run of config.init_from: its best snapshot's θ, and a normalizer whose mean and
 // standard deviation are that snapshot's, weighted as the parent's final sample count.
 struct Parent {
@@ -110,7 +121,7 @@ struct Parent {
   double eval_reward = NAN;
 };
 
-Parent LoadParent(const TrainConfig& c, int dim) {
+Parent LoadParent(const TrainConfig& c, int dim, int in_dim) {
   const std::string& file = c.init_from;
   std::ifstream in(file);
   if (!in) throw std::invalid_argument("init_from: cannot read " + file);
@@ -124,26 +135,27 @@ Parent LoadParent(const TrainConfig& c, int dim) {
     throw std::invalid_argument("init_from: " + file + " is not a solobench training checkpoint");
   Parent p;
   try {
-    const Json& key = ck.at("result_key");
-    for (const char* field : {"robot", "gait", "variant"})
-      if (key.at(field) != TrainConfigToJson(c).at(field))
+    // Both keys leave out a joint foot space (ResultKey), so a missing one reads as joint.
+    const Json& theirs = ck.at("result_key");
+    const Json mine = ResultKey(c);
+    for (const char* field : {"robot", "gait", "variant", "foot_space"}) {
+      const Json a = theirs.value(field, Json("joint")), b = mine.value(field, Json("joint"));
+      if (a != b)
         throw std::invalid_argument("init_from: " + file + " was trained for " + field + " " +
-                                    key.at(field).dump() + ", not " +
-                                    TrainConfigToJson(c).at(field).dump());
-    if (key.value("foot_space", "joint") != c.foot_space)
-      throw std::invalid_argument("init_from: " + file + " was trained in foot space " +
-                                  key.value("foot_space", "joint") + ", not " + c.foot_space);
+                                    a.dump() + ", not " + b.dump());
+    }
     const Json& best = ck.at("best");
     p.theta = JsonVec(best.at("theta"));
     p.iteration = best.at("iteration").get<int>();
     p.eval_reward = NumberOrNan(best.at("eval_reward"));
     const Eigen::VectorXd mean = JsonVec(best.at("mean")), sd = JsonVec(best.at("std"));
-    if (p.theta.size() != dim || mean.size() != sd.size())
+    if (p.theta.size() != dim || mean.size() != in_dim || sd.size() != in_dim)
       throw std::invalid_argument("init_from: " + file + " holds " +
-                                  std::to_string(p.theta.size()) + " parameters, expected " +
-                                  std::to_string(dim));
-    const double count = RunningStat::FromJson(ck.at("normalizer")).count;
-    p.stat = RunningStat(static_cast<int>(mean.size()));
+                                  std::to_string(p.theta.size()) + " parameters and " +
+                                  std::to_string(mean.size()) + " inputs, expected " +
+                                  std::to_string(dim) + " and " + std::to_string(in_dim));
+    const double count = ck.at("normalizer").at("count").get<double>();
+    p.stat = RunningStat(in_dim);
     p.stat.count = count;
     p.stat.sum = count * mean;
     p.stat.sum_sq = count * (sd.cwiseProduct(sd) + mean.cwiseProduct(mean));
@@ -151,17 +163,6 @@ Parent LoadParent(const TrainConfig& c, int dim) {
     throw std::invalid_argument("init_from: " + file + ": " + e.what());
   }
   return p;
-}
-
-// The fields that decide the result (everything but run length, threads and checkpointing).
-Json ResultKey(const TrainConfig& c) {
-  Json j = TrainConfigToJson(c);
-  j.erase("iterations");
-  j.erase("threads");
-  j.erase("checkpoint_every");
-  // Checkpoints from before the cartesian foot space have no foot_space: joint.
-  if (c.foot_space == "joint") j.erase("foot_space");
-  return j;
 }
 
 std::string Duration(double s) {
@@ -278,7 +279,8 @@ TrainResult Train(const TrainConfig& c, const std::filesystem::path& robots_dir,
                   best_std = Eigen::VectorXd::Ones(in_dim);
   int best_iteration = 0;
   double wall_before = 0;
-  if (resume && std::filesystem::exists(ckpt_file)) {
+  const bool resumed = resume && std::filesystem::exists(ckpt_file);
+  if (resumed) {
     std::ifstream in(ckpt_file);
     const Json ck = Json::parse(in);
     if (ck.at("result_key") != ResultKey(c))
@@ -301,9 +303,10 @@ TrainResult Train(const TrainConfig& c, const std::filesystem::path& robots_dir,
   } else if (resume && progress) {
     *progress << "no checkpoint in " << out_dir.string() << ": starting fresh\n";
   }
+  // Loaded on resume too: the policy's provenance names the parent.
   Parent parent;
-  if (!c.init_from.empty()) parent = LoadParent(c, dim);
-  const bool from_parent = res.iteration == 0 && !c.init_from.empty();
+  if (!c.init_from.empty()) parent = LoadParent(c, dim, in_dim);
+  const bool from_parent = !resumed && !c.init_from.empty();
   if (from_parent) {
     res.theta = parent.theta;
     res.stat = parent.stat;

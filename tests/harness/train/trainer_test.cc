@@ -217,26 +217,35 @@ TEST(Trainer, InitFromStartsAtTheParentsBestSnapshot) {
   EXPECT_GE(a.best_eval, start.provenance.at("eval_reward").get<double>());
 }
 
-// A parent for another robot, gait or a file that is not a checkpoint is refused.
+// A parent for another robot, gait or a file that is not a checkpoint is refused, saying why.
 TEST(Trainer, InitFromRefusesAParentThatDoesNotFit) {
   TrainConfig c = Tiny();
   const auto parent_dir = Dir("parent_trot");
   Train(c, kRobots, parent_dir, false, nullptr);
+  const auto refused = [&](const TrainConfig& child, const std::string& name,
+                           const std::string& needle) {
+    try {
+      Train(child, kRobots, Dir(name), false, nullptr);
+      ADD_FAILURE() << name << ": no error";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << name << ": " << e.what();
+    }
+  };
   TrainConfig child = c;
   child.init_from = (parent_dir / "checkpoint.json").string();
   child.gait = "leap";
-  EXPECT_THROW(Train(child, kRobots, Dir("misfit_gait"), false, nullptr), std::invalid_argument);
+  refused(child, "misfit_gait", "trained for gait \"trot\", not \"leap\"");
   child.gait = c.gait;
   child.robot = "solo9";
-  EXPECT_THROW(Train(child, kRobots, Dir("misfit_robot"), false, nullptr), std::invalid_argument);
+  refused(child, "misfit_robot", "trained for robot \"solo8\", not \"solo9\"");
   child.robot = c.robot;
   child.foot_space = "cartesian";
-  EXPECT_THROW(Train(child, kRobots, Dir("misfit_space"), false, nullptr), std::invalid_argument);
+  refused(child, "misfit_space", "trained for foot_space \"joint\", not \"cartesian\"");
   child.foot_space = c.foot_space;
   child.init_from = (parent_dir / "policy.json").string();
-  EXPECT_THROW(Train(child, kRobots, Dir("misfit_file"), false, nullptr), std::invalid_argument);
+  refused(child, "misfit_file", "is not a solobench training checkpoint");
   child.init_from = (parent_dir / "missing.json").string();
-  EXPECT_THROW(Train(child, kRobots, Dir("misfit_missing"), false, nullptr), std::invalid_argument);
+  refused(child, "misfit_missing", "cannot read");
 }
 
 }  // namespace
