@@ -2,24 +2,37 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace solobench::train {
 
 nlohmann::ordered_json RewardConfigToJson(const RewardConfig& c) {
-  return {{"tracking_sigma", c.tracking_sigma},
-          {"tracking_filter_s", c.tracking_filter_s},
-          {"w_vx", c.w_vx},
-          {"w_yaw", c.w_yaw},
-          {"w_slip", c.w_slip},
-          {"w_clearance", c.w_clearance},
-          {"clearance_target_m", c.clearance_target_m},
-          {"w_action_rate", c.w_action_rate},
-          {"w_gait", c.w_gait},
-          {"alive", c.alive}};
+  nlohmann::ordered_json j = {{"tracking_sigma", c.tracking_sigma},
+                              {"tracking_filter_s", c.tracking_filter_s},
+                              {"w_vx", c.w_vx},
+                              {"w_yaw", c.w_yaw},
+                              {"w_slip", c.w_slip},
+                              {"w_clearance", c.w_clearance},
+                              {"clearance_target_m", c.clearance_target_m},
+                              {"w_action_rate", c.w_action_rate},
+                              {"w_gait", c.w_gait},
+                              {"alive", c.alive}};
+  if (c.w_pair_sync != 0) j["w_pair_sync"] = c.w_pair_sync;
+  return j;
 }
 
 RewardConfig RewardConfigFromJson(const nlohmann::ordered_json& j) {
   RewardConfig c;
+  if (!j.is_object()) throw std::invalid_argument("train config: reward must be a JSON object");
+  // the keys RewardConfigToJson writes, the optional ones set
+  static const nlohmann::ordered_json known = [] {
+    RewardConfig all;
+    all.w_pair_sync = 1;
+    return RewardConfigToJson(all);
+  }();
+  for (auto it = j.begin(); it != j.end(); ++it)
+    if (!known.contains(it.key()))
+      throw std::invalid_argument("train config: unknown reward key '" + it.key() + "'");
   c.tracking_sigma = j.value("tracking_sigma", c.tracking_sigma);
   c.tracking_filter_s = j.value("tracking_filter_s", c.tracking_filter_s);
   c.w_vx = j.value("w_vx", c.w_vx);
@@ -29,6 +42,7 @@ RewardConfig RewardConfigFromJson(const nlohmann::ordered_json& j) {
   c.clearance_target_m = j.value("clearance_target_m", c.clearance_target_m);
   c.w_action_rate = j.value("w_action_rate", c.w_action_rate);
   c.w_gait = j.value("w_gait", c.w_gait);
+  c.w_pair_sync = j.value("w_pair_sync", c.w_pair_sync);
   c.alive = j.value("alive", c.alive);
   return c;
 }
@@ -47,7 +61,7 @@ RewardTerms StepReward(const RewardConfig& c, const sim::RobotState& s,
                        const episode::CommandSample& cmd, const TrackedSpeeds& tracked,
                        const Eigen::VectorXd& target, const Eigen::VectorXd& prev_target,
                        const std::array<bool, 4>& swing, const std::array<double, 4>& progress,
-                       double foot_radius_m) {
+                       double foot_radius_m, std::span<const FootPair> sync_pairs) {
   RewardTerms r;
   const double ev = cmd.vx_m_s - tracked.vx_m_s;
   const double ew = cmd.yaw_rate_rad_s - tracked.yaw_rate_rad_s;
@@ -70,6 +84,14 @@ RewardTerms StepReward(const RewardConfig& c, const sim::RobotState& s,
   r.clearance = c.w_clearance * clear;
   r.action_rate = c.w_action_rate * (target - prev_target).squaredNorm();
   r.gait = c.w_gait * agree / 4.0;
+  if (!sync_pairs.empty() && c.w_pair_sync != 0) {
+    const auto down = [&s](int k) {
+      return k >= 0 && static_cast<size_t>(k) < s.foot_contact.size() && s.foot_contact[k];
+    };
+    int together = 0;
+    for (const FootPair& pair : sync_pairs) together += down(pair[0]) == down(pair[1]);
+    r.pair_sync = c.w_pair_sync * together / static_cast<double>(sync_pairs.size());
+  }
   r.alive = c.alive;
   return r;
 }

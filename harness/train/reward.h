@@ -7,6 +7,8 @@
 //                                                     h* in the middle half of its TG swing)
 //     − w_action_rate · Σ_joints (q*_t − q*_{t−1})²   smoothness of the joint targets, rad²
 //     + w_gait · (feet whose contact agrees with the TG's stance/swing schedule) / 4
+//     + w_pair_sync · (the gait's in-phase foot pairs whose two feet agree, both down or both
+//                      up) / pairs
 //     + alive
 // v̄x and ω̄z are the base's speeds low-passed over tracking_filter_s (Rollout keeps the filter;
 // 0: the instantaneous speeds). A trot's body sways in yaw at the stride frequency by more than
@@ -14,11 +16,15 @@
 // heading controller can deliver, instead of for damping the sway.
 // The gait term keeps the learned feedback from blurring the gait's contact pattern (the
 // diagonal pairs of a trot, the front and hind pairs of a bound), which the contact-pattern
-// metric must recognise.
+// metric must recognise. It judges contacts against the schedule, so it cannot tell a hind
+// pair that lands a tenth of a cycle before its front partners (the body's pitching does that)
+// from a foot that is late by the same amount. The pair term asks for what the metric checks,
+// the pairs in phase with each other, whatever the schedule.
 #pragma once
 
 #include <Eigen/Core>
 #include <array>
+#include <span>
 
 #include <nlohmann/json.hpp>
 
@@ -37,14 +43,19 @@ struct RewardConfig {
   double clearance_target_m = 0.04;
   double w_action_rate = 0.5;
   double w_gait = 0;
+  double w_pair_sync = 0;  // written to JSON only when set, so older configs keep their text
   double alive = 0.2;
 };
 nlohmann::ordered_json RewardConfigToJson(const RewardConfig& c);
-RewardConfig RewardConfigFromJson(const nlohmann::ordered_json& j);  // missing keys: defaults
+// Missing keys keep the defaults; unknown keys throw std::invalid_argument naming them.
+RewardConfig RewardConfigFromJson(const nlohmann::ordered_json& j);
 
 struct RewardTerms {
-  double vx = 0, yaw = 0, slip = 0, clearance = 0, action_rate = 0, gait = 0, alive = 0;
-  double total() const { return vx + yaw - slip - clearance - action_rate + gait + alive; }
+  double vx = 0, yaw = 0, slip = 0, clearance = 0, action_rate = 0, gait = 0, pair_sync = 0,
+         alive = 0;
+  double total() const {
+    return vx + yaw - slip - clearance - action_rate + gait + pair_sync + alive;
+  }
 };
 
 // The base's tracked speeds: forward (base frame x, m/s) and yaw rate (world z, rad/s).
@@ -58,11 +69,14 @@ TrackedSpeeds FilterSpeeds(const RewardConfig& c, const TrackedSpeeds& filtered,
 
 // One step's terms (already weighted). `tracked` are the speeds the tracking terms compare with
 // the command; `foot_radius_m` turns foot centres into sole heights above z = 0 (flat ground);
-// swing flags and progress come from the TG.
+// swing flags and progress come from the TG; sync_pairs are the feet (indices into
+// s.foot_contact) that the gait puts down together (none: the pair term is 0).
+using FootPair = std::array<int, 2>;
 RewardTerms StepReward(const RewardConfig& c, const sim::RobotState& s,
                        const episode::CommandSample& cmd, const TrackedSpeeds& tracked,
                        const Eigen::VectorXd& target, const Eigen::VectorXd& prev_target,
                        const std::array<bool, 4>& swing,
-                       const std::array<double, 4>& swing_progress, double foot_radius_m);
+                       const std::array<double, 4>& swing_progress, double foot_radius_m,
+                       std::span<const FootPair> sync_pairs = {});
 
 }  // namespace solobench::train

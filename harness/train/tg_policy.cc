@@ -57,6 +57,18 @@ GaitShape GaitShapeFor(Gait gait) {
   return {};
 }
 
+std::vector<std::array<int, 2>> InPhasePairs(Gait gait) {
+  switch (gait) {
+    case Gait::kTrot:
+      return {{0, 3}, {1, 2}};
+    case Gait::kLeap:
+      return {{0, 1}, {2, 3}};
+    case Gait::kCrawl:
+      return {};
+  }
+  return {};
+}
+
 TgPolicyParams DefaultTgParams(const sim::RobotModel& model, Gait gait, FootSpace space) {
   TgPolicyParams p;
   p.tg.foot_space = space;

@@ -100,6 +100,9 @@ struct GaitShape {
 // diagonal and the swing feet strike early, which blurs the contact pattern); crawl: four-beat
 // walk FL 0, HR 0.25, FR 0.5, HL 0.75 (lateral sequence) with duty 0.75.
 GaitShape GaitShapeFor(Gait gait);
+// The feet (kFootOrder indices) a gait puts down together: trot FL+HR and FR+HL, leap FL+FR
+// and HL+HR, crawl none (a four-beat walk has no pairs). The reward's pair term uses them.
+std::vector<std::array<int, 2>> InPhasePairs(Gait gait);
 // The "gait_shape" object of policy files and training configs:
 // {"phase_offset_cycle": [FL, FR, HL, HR], "duty_factor": d}.
 nlohmann::ordered_json GaitShapeToJson(const GaitShape& shape);

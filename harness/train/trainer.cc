@@ -240,6 +240,7 @@ RolloutResult Rollout(const sim::RobotModel& model, const TgPolicy& policy,
   std::vector<sim::JointCommand> action;
   Eigen::VectorXd target(model.num_dofs());
   TrackedSpeeds tracked;  // the filter starts from rest, as the robot does
+  const std::vector<FootPair> pairs = InPhasePairs(policy.params().gait);
   for (long k = 0; k < steps; ++k) {
     const Eigen::VectorXd prev = ts.prev_target;
     policy.Act(ts, sim.state(), command, &action);
@@ -252,7 +253,7 @@ RolloutResult Rollout(const sim::RobotModel& model, const TgPolicy& policy,
     }
     tracked = FilterSpeeds(reward, tracked, InstantSpeeds(sim.state()), sim.control_dt_s());
     const RewardTerms r = StepReward(reward, sim.state(), command, tracked, target, prev, ts.swing,
-                                     ts.swing_progress, foot_r);
+                                     ts.swing_progress, foot_r, pairs);
     out.ret += r.total();
     ++out.steps;
   }

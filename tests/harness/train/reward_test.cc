@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <span>
+#include <stdexcept>
+#include <string>
 
 namespace solobench::train {
 namespace {
@@ -55,6 +58,30 @@ TEST(Reward, EachPenaltyHasItsDocumentedSize) {
   EXPECT_NEAR(r.gait, 0.75, 1e-12);  // FL, HL, HR agree; FR does not
 }
 
+TEST(Reward, PairTermCountsThePairsWhoseFeetAgree) {
+  RewardConfig c;
+  c.w_pair_sync = 0.8;
+  sim::RobotState s = StandingState();
+  const Eigen::VectorXd t = Eigen::VectorXd::Zero(8);
+  const std::array<FootPair, 2> trot{{{0, 3}, {1, 2}}};
+  auto pair_term = [&](std::span<const FootPair> pairs) {
+    return StepReward(c, s, {0.5, 0.0}, {0.5, 0.0}, t, t, kAllStance, kNoProgress, 0.017, pairs)
+        .pair_sync;
+  };
+  EXPECT_DOUBLE_EQ(pair_term(trot), 0.8);  // all four down: both pairs agree
+  s.foot_contact = {false, true, true, false};
+  EXPECT_DOUBLE_EQ(pair_term(trot), 0.8);  // FL+HR up, FR+HL down: a trot's stance
+  s.foot_contact = {false, true, true, true};
+  EXPECT_DOUBLE_EQ(pair_term(trot), 0.4);  // HR landed before FL
+  s.foot_contact = {true, false, false, true};
+  const std::array<FootPair, 2> bound{{{0, 1}, {2, 3}}};
+  EXPECT_DOUBLE_EQ(pair_term(bound), 0.0);  // diagonal stance: neither bound pair agrees
+  EXPECT_DOUBLE_EQ(pair_term({}), 0.0);     // a gait without pairs
+  const RewardTerms r =
+      StepReward(c, s, {0.5, 0.0}, {0.5, 0.0}, t, t, kAllStance, kNoProgress, 0.017, trot);
+  EXPECT_DOUBLE_EQ(r.total(), c.w_vx + c.w_yaw + c.alive + 0.8);  // counted in the total
+}
+
 TEST(Reward, FilteredSpeedsFollowWithTheTimeConstant) {
   RewardConfig c;
   EXPECT_EQ(FilterSpeeds(c, {0, 0}, {1, 2}, 0.02).vx_m_s, 1.0);  // no filter: the speeds now
@@ -78,6 +105,22 @@ TEST(Reward, ConfigRoundTrip) {
   EXPECT_EQ(d.w_gait, 0.42);
   EXPECT_EQ(d.tracking_filter_s, 0.3);
   EXPECT_EQ(RewardConfigToJson(d).dump(), RewardConfigToJson(c).dump());
+  // The pair term's weight is written only when set, so configs from before it keep their text.
+  EXPECT_FALSE(RewardConfigToJson(c).contains("w_pair_sync"));
+  c.w_pair_sync = 0.7;
+  EXPECT_EQ(RewardConfigFromJson(RewardConfigToJson(c)).w_pair_sync, 0.7);
+}
+
+TEST(Reward, ConfigRefusesUnknownKeys) {
+  nlohmann::ordered_json j = RewardConfigToJson(RewardConfig{});
+  j["w_pair_snyc"] = 1.0;
+  try {
+    RewardConfigFromJson(j);
+    FAIL() << "a misspelt weight was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("'w_pair_snyc'"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(RewardConfigFromJson(nlohmann::ordered_json::array()), std::invalid_argument);
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace solobench::train {
@@ -46,6 +47,21 @@ TEST(TgPolicy, GaitsHaveTheDocumentedPhaseOffsets) {
       EXPECT_NEAR(duty[k], c.duty, 2e-3) << ToString(c.gait) << " foot " << k;
     }
   }
+}
+
+TEST(TgPolicy, InPhasePairsAreTheFeetTheScheduleLandsTogether) {
+  for (Gait gait : {Gait::kTrot, Gait::kLeap, Gait::kCrawl}) {
+    const GaitShape shape = GaitShapeFor(gait);
+    std::vector<std::array<int, 2>> expected;
+    for (int a = 0; a < 4; ++a)
+      for (int b = a + 1; b < 4; ++b)
+        if (shape.phase_offset[a] == shape.phase_offset[b]) expected.push_back({a, b});
+    auto got = InPhasePairs(gait);
+    std::sort(got.begin(), got.end());
+    EXPECT_EQ(got, expected) << ToString(gait);
+  }
+  EXPECT_EQ(InPhasePairs(Gait::kTrot).size(), 2u);  // FL+HR, FR+HL
+  EXPECT_TRUE(InPhasePairs(Gait::kCrawl).empty());
 }
 
 TEST(TgPolicy, SwingLiftsTheFootAndStanceSweepsItBack) {
