@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 namespace solobench::train {
 
@@ -18,6 +19,10 @@ nlohmann::ordered_json RewardConfigToJson(const RewardConfig& c) {
                               {"w_gait", c.w_gait},
                               {"alive", c.alive}};
   if (c.w_pair_sync != 0) j["w_pair_sync"] = c.w_pair_sync;
+  if (c.w_support != 0) {
+    j["w_support"] = c.w_support;
+    j["support_min_feet"] = c.support_min_feet;
+  }
   return j;
 }
 
@@ -28,6 +33,7 @@ RewardConfig RewardConfigFromJson(const nlohmann::ordered_json& j) {
   static const nlohmann::ordered_json known = [] {
     RewardConfig all;
     all.w_pair_sync = 1;
+    all.w_support = 1;
     return RewardConfigToJson(all);
   }();
   for (auto it = j.begin(); it != j.end(); ++it)
@@ -43,6 +49,11 @@ RewardConfig RewardConfigFromJson(const nlohmann::ordered_json& j) {
   c.w_action_rate = j.value("w_action_rate", c.w_action_rate);
   c.w_gait = j.value("w_gait", c.w_gait);
   c.w_pair_sync = j.value("w_pair_sync", c.w_pair_sync);
+  c.w_support = j.value("w_support", c.w_support);
+  c.support_min_feet = j.value("support_min_feet", c.support_min_feet);
+  if (c.support_min_feet < 1 || c.support_min_feet > 4)
+    throw std::invalid_argument("train config: reward.support_min_feet must be 1–4, not " +
+                                std::to_string(c.support_min_feet));
   c.alive = j.value("alive", c.alive);
   return c;
 }
@@ -69,10 +80,11 @@ RewardTerms StepReward(const RewardConfig& c, const sim::RobotState& s,
   r.yaw = c.w_yaw * std::exp(-ew * ew / c.tracking_sigma);
   const size_t feet = std::min<size_t>(4, s.p_WF.size());
   double slip = 0, clear = 0;
-  int agree = 0;
+  int agree = 0, down = 0;
   for (size_t k = 0; k < feet; ++k) {
     const bool contact = k < s.foot_contact.size() && s.foot_contact[k];
     if (contact == !swing[k]) ++agree;
+    down += contact;
     if (k < s.foot_contact.size() && s.foot_contact[k] && k < s.v_WF_W.size())
       slip += s.v_WF_W[k].head<2>().squaredNorm();
     if (swing[k] && progress[k] > 0.25 && progress[k] < 0.75 && c.clearance_target_m > 0) {
@@ -92,6 +104,7 @@ RewardTerms StepReward(const RewardConfig& c, const sim::RobotState& s,
     for (const FootPair& pair : sync_pairs) together += down(pair[0]) == down(pair[1]);
     r.pair_sync = c.w_pair_sync * together / static_cast<double>(sync_pairs.size());
   }
+  if (down >= c.support_min_feet) r.support = c.w_support;
   r.alive = c.alive;
   return r;
 }

@@ -9,6 +9,7 @@
 //     + w_gait · (feet whose contact agrees with the TG's stance/swing schedule) / 4
 //     + w_pair_sync · (the gait's in-phase foot pairs whose two feet agree, both down or both
 //                      up) / pairs
+//     + w_support   · [at least support_min_feet feet in contact]
 //     + alive
 // v̄x and ω̄z are the base's speeds low-passed over tracking_filter_s (Rollout keeps the filter;
 // 0: the instantaneous speeds). A trot's body sways in yaw at the stride frequency by more than
@@ -19,7 +20,9 @@
 // metric must recognise. It judges contacts against the schedule, so it cannot tell a hind
 // pair that lands a tenth of a cycle before its front partners (the body's pitching does that)
 // from a foot that is late by the same amount. The pair term asks for what the metric checks,
-// the pairs in phase with each other, whatever the schedule.
+// the pairs in phase with each other, whatever the schedule. The support term is for the crawl:
+// a four-beat walk keeps three feet down (the metric asks for a mean duty factor above 0.5),
+// where a crawl whose hind feet land early collapses towards a trot on two.
 #pragma once
 
 #include <Eigen/Core>
@@ -43,18 +46,21 @@ struct RewardConfig {
   double clearance_target_m = 0.04;
   double w_action_rate = 0.5;
   double w_gait = 0;
-  double w_pair_sync = 0;  // written to JSON only when set, so older configs keep their text
+  double w_pair_sync = 0;    // written to JSON only when set, so older configs keep their text
+  double w_support = 0;      // with support_min_feet, written only when set
+  int support_min_feet = 3;  // 1–4
   double alive = 0.2;
 };
 nlohmann::ordered_json RewardConfigToJson(const RewardConfig& c);
-// Missing keys keep the defaults; unknown keys throw std::invalid_argument naming them.
+// Missing keys keep the defaults; unknown keys, and support_min_feet outside 1–4, throw
+// std::invalid_argument naming them.
 RewardConfig RewardConfigFromJson(const nlohmann::ordered_json& j);
 
 struct RewardTerms {
   double vx = 0, yaw = 0, slip = 0, clearance = 0, action_rate = 0, gait = 0, pair_sync = 0,
-         alive = 0;
+         support = 0, alive = 0;
   double total() const {
-    return vx + yaw - slip - clearance - action_rate + gait + pair_sync + alive;
+    return vx + yaw - slip - clearance - action_rate + gait + pair_sync + support + alive;
   }
 };
 

@@ -82,6 +82,25 @@ TEST(Reward, PairTermCountsThePairsWhoseFeetAgree) {
   EXPECT_DOUBLE_EQ(r.total(), c.w_vx + c.w_yaw + c.alive + 0.8);  // counted in the total
 }
 
+TEST(Reward, SupportTermPaysWhileEnoughFeetAreDown) {
+  RewardConfig c;
+  c.w_support = 0.6;
+  sim::RobotState s = StandingState();
+  const Eigen::VectorXd t = Eigen::VectorXd::Zero(8);
+  auto support = [&] {
+    return StepReward(c, s, {0.5, 0.0}, {0.5, 0.0}, t, t, kAllStance, kNoProgress, 0.017).support;
+  };
+  EXPECT_DOUBLE_EQ(support(), 0.6);  // four down
+  s.foot_contact = {true, true, false, true};
+  EXPECT_DOUBLE_EQ(support(), 0.6);  // three: a walk's support
+  s.foot_contact = {false, true, true, false};
+  EXPECT_DOUBLE_EQ(support(), 0.0);  // two: a trot's
+  c.support_min_feet = 2;
+  EXPECT_DOUBLE_EQ(support(), 0.6);
+  c.w_support = 0;
+  EXPECT_DOUBLE_EQ(support(), 0.0);  // off by default
+}
+
 TEST(Reward, FilteredSpeedsFollowWithTheTimeConstant) {
   RewardConfig c;
   EXPECT_EQ(FilterSpeeds(c, {0, 0}, {1, 2}, 0.02).vx_m_s, 1.0);  // no filter: the speeds now
@@ -109,6 +128,12 @@ TEST(Reward, ConfigRoundTrip) {
   EXPECT_FALSE(RewardConfigToJson(c).contains("w_pair_sync"));
   c.w_pair_sync = 0.7;
   EXPECT_EQ(RewardConfigFromJson(RewardConfigToJson(c)).w_pair_sync, 0.7);
+  EXPECT_FALSE(RewardConfigToJson(c).contains("w_support"));
+  c.w_support = 0.4;
+  c.support_min_feet = 2;
+  const RewardConfig e = RewardConfigFromJson(RewardConfigToJson(c));
+  EXPECT_EQ(e.w_support, 0.4);
+  EXPECT_EQ(e.support_min_feet, 2);
 }
 
 TEST(Reward, ConfigRefusesUnknownKeys) {
@@ -121,6 +146,8 @@ TEST(Reward, ConfigRefusesUnknownKeys) {
     EXPECT_NE(std::string(e.what()).find("'w_pair_snyc'"), std::string::npos) << e.what();
   }
   EXPECT_THROW(RewardConfigFromJson(nlohmann::ordered_json::array()), std::invalid_argument);
+  nlohmann::ordered_json five = {{"w_support", 1.0}, {"support_min_feet", 5}};
+  EXPECT_THROW(RewardConfigFromJson(five), std::invalid_argument);
 }
 
 }  // namespace
