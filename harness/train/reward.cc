@@ -78,15 +78,17 @@ RewardTerms StepReward(const RewardConfig& c, const sim::RobotState& s,
   const double ew = cmd.yaw_rate_rad_s - tracked.yaw_rate_rad_s;
   r.vx = c.w_vx * std::exp(-ev * ev / c.tracking_sigma);
   r.yaw = c.w_yaw * std::exp(-ew * ew / c.tracking_sigma);
+  // each foot's contact flag, read once for every term (false for a foot the state lacks)
+  std::array<bool, 4> contact{};
+  for (size_t k = 0; k < contact.size() && k < s.foot_contact.size(); ++k)
+    contact[k] = s.foot_contact[k];
   const size_t feet = std::min<size_t>(4, s.p_WF.size());
   double slip = 0, clear = 0;
-  int agree = 0, down = 0;
+  int agree = 0, feet_down = 0;
   for (size_t k = 0; k < feet; ++k) {
-    const bool contact = k < s.foot_contact.size() && s.foot_contact[k];
-    if (contact == !swing[k]) ++agree;
-    down += contact;
-    if (k < s.foot_contact.size() && s.foot_contact[k] && k < s.v_WF_W.size())
-      slip += s.v_WF_W[k].head<2>().squaredNorm();
+    if (contact[k] == !swing[k]) ++agree;
+    feet_down += contact[k];
+    if (contact[k] && k < s.v_WF_W.size()) slip += s.v_WF_W[k].head<2>().squaredNorm();
     if (swing[k] && progress[k] > 0.25 && progress[k] < 0.75 && c.clearance_target_m > 0) {
       const double h = s.p_WF[k].z() - foot_radius_m;
       clear += std::max(0.0, c.clearance_target_m - h) / c.clearance_target_m;
@@ -97,14 +99,12 @@ RewardTerms StepReward(const RewardConfig& c, const sim::RobotState& s,
   r.action_rate = c.w_action_rate * (target - prev_target).squaredNorm();
   r.gait = c.w_gait * agree / 4.0;
   if (!sync_pairs.empty() && c.w_pair_sync != 0) {
-    const auto down = [&s](int k) {
-      return k >= 0 && static_cast<size_t>(k) < s.foot_contact.size() && s.foot_contact[k];
-    };
+    const auto down = [&contact](int k) { return k >= 0 && k < 4 && contact[k]; };
     int together = 0;
     for (const FootPair& pair : sync_pairs) together += down(pair[0]) == down(pair[1]);
     r.pair_sync = c.w_pair_sync * together / static_cast<double>(sync_pairs.size());
   }
-  if (down >= c.support_min_feet) r.support = c.w_support;
+  if (feet_down >= c.support_min_feet) r.support = c.w_support;
   r.alive = c.alive;
   return r;
 }
