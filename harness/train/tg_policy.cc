@@ -148,6 +148,9 @@ TgPolicy::TgPolicy(TgPolicyParams params, const sim::RobotModel& model) : p_(std
     throw std::invalid_argument("tg policy: feedback matrix must be " +
                                 std::to_string(n_ + kNumModulations) + " × " +
                                 std::to_string(ActorObsDim(n_) + kPhaseFeatures));
+  if (p_.feedback_bias.size() != 0 && p_.feedback_bias.size() != p_.num_outputs())
+    throw std::invalid_argument("tg policy: feedback bias must have " +
+                                std::to_string(p_.num_outputs()) + " values");
   default_q_.resize(n_);
   for (int i = 0; i < n_; ++i) default_q_[i] = model.joints[i].default_rad;
   waist_ = model.JointIndex("waist");
@@ -259,7 +262,8 @@ void TgPolicy::Act(episode::PolicyState& state, const sim::RobotState& observed,
   Eigen::VectorXd z(in);
   for (int i = 0; i < in; ++i)
     z[i] = Clip((x[i] - p_.obs_mean[i]) / std::max(p_.obs_std[i], 1e-8), -5.0, 5.0);
-  const Eigen::VectorXd u = p_.feedback * z;
+  Eigen::VectorXd u = p_.feedback * z;
+  if (p_.feedback_bias.size() != 0) u += p_.feedback_bias;
   Eigen::Vector4d mod;
   for (int m = 0; m < kNumModulations; ++m) mod[m] = Clip(u[n_ + m], -1.0, 1.0);
 

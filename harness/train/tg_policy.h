@@ -10,12 +10,14 @@
 //            (turn_per_radps·yaw_cmd + Δturn) on the left/right legs, plus
 //            stride_per_turn_radps·|yaw_cmd| on all of them. crouch_rad bends every knee
 //            the same way (crawl's lowered base). The waist (solo9) gets waist_rad·sin(2π φ).
-//   feedback u = M · clip((x − mean) / std, ±5), x = actor observation (base quaternion xyzw 4,
+//   feedback u = M · clip((x − mean) / std, ±5) + b, x = actor observation (base quaternion xyzw 4,
 //            commands vx and yaw rate 2, q − q_default, dq, previous joint targets − q_default;
 //            REFERENCE.md §2: 30 / 33 / 42 values) followed by the TG phase (sin 2πφ, cos 2πφ).
 //            u's first n entries (clipped ±1, times feedback_scale_rad) are added to the joint
 //            targets; the last four modulate the TG: Δf, ΔA, Δlift, Δturn (clipped ±1 times
-//            the modulation scales).
+//            the modulation scales). The bias b (optional; none in files without it) holds
+//            constant offsets: the normalized inputs have zero mean, so without it the feedback
+//            cannot move a joint's mean target (a bound's feet gathered under a heavy body).
 //   heading  the TG keeps a heading target, integrating the yaw-rate command from the heading
 //            the episode started with; the heading error e (from the base quaternion, clipped
 //            to ±kMaxHeadingErrorRad, the target dragged along beyond that so it cannot wind up)
@@ -62,7 +64,8 @@
 // policy's own state, so the policy stays deployable on the real robot's sensors.
 //
 // Parameter file (JSON): {"format": "solobench-tg-policy", "robot", "gait", "joint_order",
-// "tg": {...}, "modulation": {...}, "feedback": {"rows", "cols", "matrix" (row-major)},
+// "tg": {...}, "modulation": {...}, "feedback": {"rows", "cols", "matrix" (row-major), and
+// "bias" (rows values) where there is one},
 // "normalizer": {"mean", "std"}, "pd": {"kp_Nm_per_rad", "kd_Nm_s_per_rad"},
 // "feedback_scale_rad", "provenance": {...}}.
 #pragma once
@@ -178,7 +181,8 @@ struct TgPolicyParams {
   TgParams tg;
   ModulationScales modulation;
   double feedback_scale_rad = 0.3;
-  Eigen::MatrixXd feedback;  // (n + kNumModulations) × (obs_dim + kPhaseFeatures)
+  Eigen::MatrixXd feedback;       // (n + kNumModulations) × (obs_dim + kPhaseFeatures)
+  Eigen::VectorXd feedback_bias;  // num_outputs() entries added to u, or none (empty)
   Eigen::VectorXd obs_mean, obs_std;
   double kp_Nm_per_rad = 20, kd_Nm_s_per_rad = 0.5;
   nlohmann::ordered_json provenance = nlohmann::ordered_json::object();

@@ -149,6 +149,8 @@ nlohmann::ordered_json TgParamsToJson(const TgPolicyParams& p) {
   for (int r = 0; r < p.feedback.rows(); ++r)
     for (int c = 0; c < p.feedback.cols(); ++c) m.push_back(p.feedback(r, c));
   j["feedback"] = {{"rows", p.feedback.rows()}, {"cols", p.feedback.cols()}, {"matrix", m}};
+  // Written only where there is a bias, so files trained without one keep their text.
+  if (p.feedback_bias.size() != 0) j["feedback"]["bias"] = ToStd(p.feedback_bias);
   j["normalizer"] = {{"mean", ToStd(p.obs_mean)}, {"std", ToStd(p.obs_std)}};
   j["pd"] = {{"kp_Nm_per_rad", p.kp_Nm_per_rad}, {"kd_Nm_s_per_rad", p.kd_Nm_s_per_rad}};
   j["provenance"] = p.provenance;
@@ -189,6 +191,11 @@ TgPolicyParams TgParamsFromJson(const nlohmann::ordered_json& j) {
   p.feedback.resize(rows, cols);
   for (int r = 0; r < rows; ++r)
     for (int c = 0; c < cols; ++c) p.feedback(r, c) = m[static_cast<size_t>(r) * cols + c];
+  if (fb.contains("bias")) {
+    p.feedback_bias = ToEigen(Field<std::vector<double>>(fb, "bias", "feedback"));
+    if (p.feedback_bias.size() != rows)
+      throw std::runtime_error("tg policy: feedback.bias must hold rows values");
+  }
   const auto& nz = j.at("normalizer");
   p.obs_mean = ToEigen(Field<std::vector<double>>(nz, "mean", "normalizer"));
   p.obs_std = ToEigen(Field<std::vector<double>>(nz, "std", "normalizer"));

@@ -46,6 +46,7 @@ Json TrainConfigToJson(const TrainConfig& c) {
   if (!c.tg_init.empty()) j["tg_init"] = c.tg_init;
   if (c.gait_shape) j["gait_shape"] = GaitShapeToJson(*c.gait_shape);
   if (!c.init_from.empty()) j["init_from"] = c.init_from;
+  if (c.feedback_bias) j["feedback_bias"] = true;
   return j;
 }
 
@@ -60,6 +61,7 @@ TrainConfig TrainConfigFromJson(const Json& j) {
     all.tg_init = {{"frequency_hz", 0}};
     all.gait_shape = GaitShape{};
     all.init_from = "x";
+    all.feedback_bias = true;
     return TrainConfigToJson(all);
   }();
   for (auto it = j.begin(); it != j.end(); ++it)
@@ -98,6 +100,11 @@ TrainConfig TrainConfigFromJson(const Json& j) {
     c.kp_Nm_per_rad = j.value("kp_Nm_per_rad", c.kp_Nm_per_rad);
     c.kd_Nm_s_per_rad = j.value("kd_Nm_s_per_rad", c.kd_Nm_s_per_rad);
     c.feedback_scale_rad = j.value("feedback_scale_rad", c.feedback_scale_rad);
+    if (j.contains("feedback_bias")) {
+      if (!j["feedback_bias"].is_boolean())
+        throw std::invalid_argument("train config: feedback_bias must be true or false");
+      c.feedback_bias = j["feedback_bias"].get<bool>();
+    }
     if (j.contains("tg_scale")) {
       const auto v = j["tg_scale"].get<std::vector<double>>();
       if (v.size() != kNumTgParams)

@@ -45,6 +45,11 @@ struct TrainConfig {
   double obs_min_std = 0.01;
   double kp_Nm_per_rad = 20, kd_Nm_s_per_rad = 0.5;
   double feedback_scale_rad = 0.3;
+  // Trains a constant term of the feedback (TgPolicyParams::feedback_bias, one per output) as
+  // well as its matrix: mean joint offsets and TG modulations the zero-mean normalized inputs
+  // cannot give. θ then ends with the bias; a parent run without one starts it at zero.
+  // Written only when set.
+  bool feedback_bias = false;
   // Per-unit scales of the TG entries of θ. Joint foot space: frequency (Hz), stride (rad),
   // stride per m/s, lift (rad), turn (rad per rad/s), waist (rad), heading gain (rad/s per rad),
   // speed kp (rad per m/s), speed ki (rad per m), waist twist (rad per rad/s), odometry scale.

@@ -113,7 +113,8 @@ Json ResultKey(const TrainConfig& c) {
 }
 
 // The parent run of config.init_from: its best snapshot's θ, and a normalizer whose mean and
-// standard deviation are that snapshot's, weighted as the parent's final sample count.
+// standard deviation are that snapshot's, weighted as the parent's final sample count. A parent
+// trained without the feedback bias that this run trains (bias_size values) starts it at zero.
 struct Parent {
   Eigen::VectorXd theta;
   RunningStat stat;
@@ -121,7 +122,7 @@ struct Parent {
   double eval_reward = NAN;
 };
 
-Parent LoadParent(const TrainConfig& c, int dim, int in_dim) {
+Parent LoadParent(const TrainConfig& c, int dim, int in_dim, int bias_size) {
   const std::string& file = c.init_from;
   std::ifstream in(file);
   if (!in) throw std::invalid_argument("init_from: cannot read " + file);
@@ -149,6 +150,10 @@ Parent LoadParent(const TrainConfig& c, int dim, int in_dim) {
     p.iteration = best.at("iteration").get<int>();
     p.eval_reward = NumberOrNan(best.at("eval_reward"));
     const Eigen::VectorXd mean = JsonVec(best.at("mean")), sd = JsonVec(best.at("std"));
+    if (bias_size > 0 && p.theta.size() == dim - bias_size) {
+      p.theta.conservativeResize(dim);
+      p.theta.tail(bias_size).setZero();
+    }
     if (p.theta.size() != dim || mean.size() != in_dim || sd.size() != in_dim)
       throw std::invalid_argument("init_from: " + file + " holds " +
                                   std::to_string(p.theta.size()) + " parameters and " +
@@ -179,17 +184,19 @@ std::string Duration(double s) {
 
 }  // namespace
 
-int ThetaSize(const sim::RobotModel& model) {
+int ThetaSize(const TrainConfig& c, const sim::RobotModel& model) {
   const int n = model.num_dofs();
-  return kNumTgParams + (n + kNumModulations) * (ActorObsDim(n) + kPhaseFeatures);
+  const int outputs = n + kNumModulations;
+  return kNumTgParams + outputs * (ActorObsDim(n) + kPhaseFeatures) +
+         (c.feedback_bias ? outputs : 0);
 }
 
 TgPolicyParams ParamsFromTheta(const TrainConfig& c, const sim::RobotModel& model,
                                const Eigen::VectorXd& theta, const Eigen::VectorXd& mean,
                                const Eigen::VectorXd& std) {
-  if (theta.size() != ThetaSize(model))
+  if (theta.size() != ThetaSize(c, model))
     throw std::invalid_argument("theta has " + std::to_string(theta.size()) + " values, expected " +
-                                std::to_string(ThetaSize(model)));
+                                std::to_string(ThetaSize(c, model)));
   const FootSpace space = ParseFootSpace(c.foot_space);
   TgPolicyParams p = DefaultTgParams(model, ParseGait(c.gait), space);
   for (const auto& [name, value] : c.tg_init) SetTgParam(&p.tg, name, value);
@@ -218,6 +225,7 @@ TgPolicyParams ParamsFromTheta(const TrainConfig& c, const sim::RobotModel& mode
   int k = kNumTgParams;
   for (int r = 0; r < p.feedback.rows(); ++r)
     for (int col = 0; col < p.feedback.cols(); ++col) p.feedback(r, col) = theta[k++];
+  if (c.feedback_bias) p.feedback_bias = theta.segment(k, p.feedback.rows());
   p.obs_mean = mean;
   p.obs_std = std;
   p.kp_Nm_per_rad = c.kp_Nm_per_rad;
@@ -267,7 +275,7 @@ TrainResult Train(const TrainConfig& c, const std::filesystem::path& robots_dir,
   const sim::RobotModel model = sim::LoadRobotModel(robots_dir, c.robot);
   const Gait gait = ParseGait(c.gait);
   (void)gait;
-  const int dim = ThetaSize(model);
+  const int dim = ThetaSize(c, model);
   const int in_dim = ActorObsDim(model.num_dofs()) + kPhaseFeatures;
   const sim::SimulationSpec sim_spec = SimSpec(c);
   std::filesystem::create_directories(out_dir);
@@ -306,7 +314,8 @@ TrainResult Train(const TrainConfig& c, const std::filesystem::path& robots_dir,
   }
   // Loaded on resume too: the policy's provenance names the parent.
   Parent parent;
-  if (!c.init_from.empty()) parent = LoadParent(c, dim, in_dim);
+  if (!c.init_from.empty())
+    parent = LoadParent(c, dim, in_dim, c.feedback_bias ? model.num_dofs() + kNumModulations : 0);
   const bool from_parent = !resumed && !c.init_from.empty();
   if (from_parent) {
     res.theta = parent.theta;

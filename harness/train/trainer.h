@@ -48,7 +48,9 @@ inline constexpr uint64_t kEvalStream = 0x6576616c;   // "eval"
 TgPolicyParams ParamsFromTheta(const TrainConfig& c, const sim::RobotModel& model,
                                const Eigen::VectorXd& theta, const Eigen::VectorXd& mean,
                                const Eigen::VectorXd& std);
-int ThetaSize(const sim::RobotModel& model);
+// θ's length: the TG entries, the feedback matrix row by row, then the bias where the config
+// trains one.
+int ThetaSize(const TrainConfig& c, const sim::RobotModel& model);
 
 struct RolloutResult {
   double ret = 0;     // summed reward

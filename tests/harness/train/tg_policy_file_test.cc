@@ -36,6 +36,25 @@ TEST(TgPolicyFile, TurnStrideIsWrittenOnlyWhenSet) {
   EXPECT_EQ(tg.stride_per_turn_radps, 0.25);
 }
 
+TEST(TgPolicyFile, FeedbackBiasIsWrittenOnlyWhereThereIsOne) {
+  const sim::RobotModel m = sim::LoadRobotModel(kRobots, "solo8");
+  TgPolicyParams p = DefaultTgParams(m, Gait::kLeap);
+  EXPECT_FALSE(TgParamsToJson(p)["feedback"].contains("bias"));
+  EXPECT_EQ(TgParamsFromJson(TgParamsToJson(p)).feedback_bias.size(), 0);
+  p.feedback_bias = Eigen::VectorXd::LinSpaced(p.num_outputs(), -0.3, 0.123456789);
+  auto j = TgParamsToJson(p);
+  ASSERT_TRUE(j["feedback"].contains("bias"));
+  EXPECT_EQ(TgParamsFromJson(j).feedback_bias, p.feedback_bias);
+  j["feedback"]["bias"] = {0.1, 0.2};
+  try {
+    TgParamsFromJson(j);
+    ADD_FAILURE() << "a bias of the wrong size was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("feedback.bias must hold rows values"), std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(TgPolicyFile, CartesianRoundTripAndOlderFilesAreJointSpace) {
   const sim::RobotModel m = sim::LoadRobotModel(kRobots, "solo12");
   TgPolicyParams p = DefaultTgParams(m, Gait::kCrawl, FootSpace::kCartesian);

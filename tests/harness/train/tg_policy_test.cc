@@ -191,6 +191,57 @@ TEST(TgPolicy, OdometryEqualsTheWholeRobotsKinematicsExactly) {
 
 // Commanded straight, the base turned 0.2 rad to the right since the start: the heading loop
 // turns left, the stride split of a +0.2·heading_gain rad/s turn signal.
+// The bias moves a joint's target by bias·feedback_scale_rad and a modulation by its scale,
+// whatever the inputs; one of the wrong size is refused.
+TEST(TgPolicy, FeedbackBiasOffsetsTargetsAndModulations) {
+  const sim::RobotModel m = sim::LoadRobotModel(kRobots, "solo8");
+  const int n = m.num_dofs();
+  TgPolicyParams params = DefaultTgParams(m, Gait::kLeap);
+  params.tg.speed_kp = params.tg.speed_ki = params.tg.heading_gain = 0;
+  sim::RobotState s;
+  s.q = Eigen::VectorXd::Zero(n);
+  for (int i = 0; i < n; ++i) s.q[i] = m.joints[i].default_rad;
+  s.dq = Eigen::VectorXd::Zero(n);
+  // Two steps 0.02 s apart; returns the second step's targets and the phase reached.
+  const auto run = [&](const TgPolicyParams& p, double* phase) {
+    const TgPolicy policy(p, m);
+    auto st = policy.NewEpisode();
+    std::vector<sim::JointCommand> out;
+    sim::RobotState t = s;
+    policy.Act(*st, t, {0.5, 0.0}, &out);
+    t.t_s = 0.02;
+    policy.Act(*st, t, {0.5, 0.0}, &out);
+    *phase = static_cast<TgState&>(*st).phase;
+    Eigen::VectorXd q(n);
+    for (int i = 0; i < n; ++i) q[i] = out[i].q_target_rad;
+    return q;
+  };
+  double phase0 = 0, phase1 = 0;
+  const Eigen::VectorXd q0 = run(params, &phase0);
+  EXPECT_NEAR(phase0, params.tg.frequency_hz * 0.02, 1e-12);
+
+  TgPolicyParams biased = params;
+  biased.feedback_bias = Eigen::VectorXd::Zero(n + kNumModulations);
+  biased.feedback_bias[1] = 0.5;      // FL_KFE
+  biased.feedback_bias[n + 0] = 0.4;  // frequency modulation
+  const Eigen::VectorXd q1 = run(biased, &phase1);
+  EXPECT_NEAR(phase1, (params.tg.frequency_hz + 0.4 * params.modulation.frequency_hz) * 0.02,
+              1e-12);
+  // Same phase, so the TG part is the same as the unbiased policy's at that phase.
+  const TgPolicy plain(params, m);
+  std::array<bool, 4> sw;
+  const Eigen::VectorXd tg =
+      plain.TgOffsets(phase1, {0.5, 0.0}, Eigen::Vector4d(0.4, 0, 0, 0), &sw, nullptr, 0.0, 0.0);
+  for (int i = 0; i < n; ++i) {
+    const double bias = i == 1 ? 0.5 * params.feedback_scale_rad : 0.0;
+    EXPECT_NEAR(q1[i] - m.joints[i].default_rad, tg[i] + bias, 1e-12) << i;
+  }
+  EXPECT_GT((q1 - q0).norm(), 1e-3);
+
+  biased.feedback_bias = Eigen::VectorXd::Zero(3);
+  EXPECT_THROW(TgPolicy(biased, m), std::invalid_argument);
+}
+
 TEST(TgPolicy, HeadingErrorTurnsBackTowardsTheTarget) {
   const sim::RobotModel m = sim::LoadRobotModel(kRobots, "solo8");
   TgPolicyParams params = DefaultTgParams(m, Gait::kTrot);

@@ -102,6 +102,18 @@ TEST(TrainConfig, InitFromIsWrittenOnlyWhenSet) {
   EXPECT_THROW(TrainConfigFromJson(bad), std::invalid_argument);
 }
 
+TEST(TrainConfig, FeedbackBiasIsWrittenOnlyWhenSet) {
+  EXPECT_FALSE(TrainConfigToJson(TrainConfig{}).contains("feedback_bias"));
+  TrainConfig c;
+  c.feedback_bias = true;
+  const auto j = TrainConfigToJson(c);
+  EXPECT_EQ(j.at("feedback_bias"), true);
+  EXPECT_TRUE(TrainConfigFromJson(j).feedback_bias);
+  auto bad = j;
+  bad["feedback_bias"] = 1;
+  EXPECT_THROW(TrainConfigFromJson(bad), std::invalid_argument);
+}
+
 TEST(TrainConfig, GaitShapeRoundTripsAndIsChecked) {
   EXPECT_FALSE(TrainConfigToJson(TrainConfig{}).contains("gait_shape"));
   TrainConfig c;

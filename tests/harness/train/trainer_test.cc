@@ -34,7 +34,7 @@ std::filesystem::path Dir(const std::string& name) {
 TEST(Trainer, ThetaMapsOntoTheFootSpacesParameters) {
   TrainConfig c = Tiny();
   const sim::RobotModel m = sim::LoadRobotModel(kRobots, c.robot);
-  Eigen::VectorXd theta = Eigen::VectorXd::Zero(ThetaSize(m));
+  Eigen::VectorXd theta = Eigen::VectorXd::Zero(ThetaSize(c, m));
   theta.head<5>() << 0.1, 0.2, 0.3, 0.4, 0.5;
   const int in = ActorObsDim(m.num_dofs()) + kPhaseFeatures;
   const Eigen::VectorXd mean = Eigen::VectorXd::Zero(in), std = Eigen::VectorXd::Ones(in);
@@ -61,7 +61,7 @@ TEST(Trainer, TgInitReplacesTheDefaultUnderTheta) {
   c.foot_space = "cartesian";
   c.tg_init = {{"turn_per_radps", 0.2}, {"frequency_hz", 3.0}};
   const sim::RobotModel m = sim::LoadRobotModel(kRobots, c.robot);
-  Eigen::VectorXd theta = Eigen::VectorXd::Zero(ThetaSize(m));
+  Eigen::VectorXd theta = Eigen::VectorXd::Zero(ThetaSize(c, m));
   theta[0] = 0.1;
   const int in = ActorObsDim(m.num_dofs()) + kPhaseFeatures;
   const TgPolicyParams p =
@@ -71,11 +71,33 @@ TEST(Trainer, TgInitReplacesTheDefaultUnderTheta) {
   EXPECT_EQ(p.tg.lift_m, DefaultTgParams(m, Gait::kTrot, FootSpace::kCartesian).tg.lift_m);
 }
 
+// With feedback_bias, θ ends with one constant per feedback output; without, there is none.
+TEST(Trainer, ThetaEndsWithTheFeedbackBiasWhereOneIsTrained) {
+  TrainConfig c = Tiny();
+  const sim::RobotModel m = sim::LoadRobotModel(kRobots, c.robot);
+  const int in = ActorObsDim(m.num_dofs()) + kPhaseFeatures;
+  const int outputs = m.num_dofs() + kNumModulations;
+  const Eigen::VectorXd mean = Eigen::VectorXd::Zero(in), std = Eigen::VectorXd::Ones(in);
+  const int plain = ThetaSize(c, m);
+  EXPECT_EQ(ParamsFromTheta(c, m, Eigen::VectorXd::Zero(plain), mean, std).feedback_bias.size(), 0);
+  c.feedback_bias = true;
+  ASSERT_EQ(ThetaSize(c, m), plain + outputs);
+  Eigen::VectorXd theta = Eigen::VectorXd::Zero(plain + outputs);
+  theta[plain - 1] = 0.5;  // the matrix's last entry
+  for (int i = 0; i < outputs; ++i) theta[plain + i] = 0.01 * (i + 1);
+  const TgPolicyParams p = ParamsFromTheta(c, m, theta, mean, std);
+  ASSERT_EQ(p.feedback_bias.size(), outputs);
+  for (int i = 0; i < outputs; ++i) EXPECT_EQ(p.feedback_bias[i], 0.01 * (i + 1));
+  EXPECT_EQ(p.feedback(outputs - 1, in - 1), 0.5);
+  EXPECT_THROW(ParamsFromTheta(c, m, Eigen::VectorXd::Zero(plain), mean, std),
+               std::invalid_argument);
+}
+
 TEST(Trainer, GaitShapeReplacesTheGaitsSchedule) {
   TrainConfig c = Tiny();
   c.gait = "leap";
   const sim::RobotModel m = sim::LoadRobotModel(kRobots, c.robot);
-  const Eigen::VectorXd theta = Eigen::VectorXd::Zero(ThetaSize(m));
+  const Eigen::VectorXd theta = Eigen::VectorXd::Zero(ThetaSize(c, m));
   const int in = ActorObsDim(m.num_dofs()) + kPhaseFeatures;
   const Eigen::VectorXd mean = Eigen::VectorXd::Zero(in), std = Eigen::VectorXd::Ones(in);
   const GaitShape leap = GaitShapeFor(Gait::kLeap);
@@ -215,6 +237,43 @@ TEST(Trainer, InitFromStartsAtTheParentsBestSnapshot) {
   const std::vector<double> parent_theta = best.get<std::vector<double>>();
   EXPECT_NE(std::vector<double>(a.theta.data(), a.theta.data() + a.theta.size()), parent_theta);
   EXPECT_GE(a.best_eval, start.provenance.at("eval_reward").get<double>());
+}
+
+// A run that trains the bias can start from a parent that had none: the bias starts at zero and
+// the rest at the parent's snapshot. The other way round does not fit.
+TEST(Trainer, InitFromAParentWithoutBiasStartsTheBiasAtZero) {
+  TrainConfig c = Tiny();
+  const auto parent_dir = Dir("parent_nobias");
+  Train(c, kRobots, parent_dir, false, nullptr);
+  const TgPolicyParams parent = LoadTgPolicy(parent_dir / "policy.json");
+  EXPECT_EQ(parent.feedback_bias.size(), 0);
+
+  TrainConfig child = c;
+  child.init_from = (parent_dir / "checkpoint.json").string();
+  child.feedback_bias = true;
+  child.iterations = 0;
+  const TgPolicyParams start = [&] {
+    const auto dir = Dir("child_bias0");
+    Train(child, kRobots, dir, false, nullptr);
+    return LoadTgPolicy(dir / "policy.json");
+  }();
+  EXPECT_EQ(start.feedback, parent.feedback);
+  EXPECT_EQ(start.feedback_bias, Eigen::VectorXd::Zero(parent.num_outputs()));
+
+  child.iterations = 2;
+  const auto dir = Dir("child_bias");
+  const TrainResult r = Train(child, kRobots, dir, false, nullptr);
+  EXPECT_NE(r.theta.tail(parent.num_outputs()), Eigen::VectorXd::Zero(parent.num_outputs()))
+      << "the bias is trained";
+
+  TrainConfig back = c;
+  back.init_from = (dir / "checkpoint.json").string();
+  try {
+    Train(back, kRobots, Dir("child_nobias"), false, nullptr);
+    ADD_FAILURE() << "a parent with a bias was taken by a run without one";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("parameters"), std::string::npos) << e.what();
+  }
 }
 
 // A parent for another robot, gait or a file that is not a checkpoint is refused, saying why.
