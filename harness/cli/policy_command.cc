@@ -2,7 +2,10 @@
 // trained policy (an .onnx network, or its manifest) without running an episode.
 //
 // FILE is a manifest (.json) or an .onnx; for an .onnx the manifest policy.json beside it is
-// read when there is one (onnx_policy.h).
+// read when there is one (onnx_policy.h). A solobench tg policy file (the shipped policies,
+// tg_policy.h) is read as one: info prints its gait schedule, TG parameters, feedback layout and
+// provenance; eval prints its feedback's raw outputs for raw inputs (the actor observation, then
+// sin and cos of the TG phase), which is all of it that is a function of the inputs alone.
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -11,6 +14,7 @@
 
 #include "harness/cli/cli.h"
 #include "harness/policy/onnx_policy.h"
+#include "harness/train/tg_policy.h"
 #include "reports/text_table.h"
 
 namespace solobench::cli {
@@ -49,7 +53,113 @@ std::string ScaleText(const std::vector<double>& scale) {
   return scale.size() == 1 ? out : "[" + out + "]";
 }
 
+// Whether `file` is a tg policy file rather than an ONNX manifest (both are JSON).
+bool IsTgPolicy(const fs::path& file) {
+  if (file.extension() != ".json") return false;
+  std::ifstream in(file);
+  const auto j = nlohmann::json::parse(in, nullptr, false);
+  return j.is_object() && j.value("format", "") == "solobench-tg-policy";
+}
+
+std::string Range(int begin, int count) {
+  return count == 1 ? std::to_string(begin)
+                    : std::to_string(begin) + "-" + std::to_string(begin + count - 1);
+}
+
+void PrintTgInfo(const fs::path& file) {
+  const train::TgPolicyParams p = train::LoadTgPolicy(file);
+  const int n = static_cast<int>(p.joint_order.size());
+  const auto j = train::TgParamsToJson(p);
+  std::cout << "tg policy: " << file.string() << "\n"
+            << "robot " << p.robot << ", gait " << train::ToString(p.gait) << ", foot space "
+            << train::ToString(p.tg.foot_space) << ", " << n << " joints\n"
+            << "schedule: lag behind FL (cycles) FL " << Fmt("%g", p.shape.phase_offset[0])
+            << ", FR " << Fmt("%g", p.shape.phase_offset[1]) << ", HL "
+            << Fmt("%g", p.shape.phase_offset[2]) << ", HR " << Fmt("%g", p.shape.phase_offset[3])
+            << "; duty factor " << Fmt("%g", p.shape.duty_factor) << "\n\n";
+  TextTable tg({"tg parameter", "value"});
+  tg.SetAlign(0, TextTable::Align::kLeft);
+  for (const auto& [name, value] : j.at("tg").items())
+    if (value.is_number()) tg.AddRow({name, Fmt("%.6g", value.get<double>())});
+  tg.Print(std::cout);
+
+  std::cout << "\nfeedback: " << p.num_outputs() << " outputs × " << p.num_inputs() << " inputs, "
+            << (p.feedback_bias.size() ? "with" : "without")
+            << " a bias; inputs normalized (mean, std) and clipped to ±5\n";
+  TextTable in({"input", "index", "values"});
+  in.SetAlign(0, TextTable::Align::kLeft);
+  in.AddRow({"base quaternion (x, y, z, w)", Range(0, 4), "4"});
+  in.AddRow({"commands (vx m/s, yaw rate rad/s)", Range(4, 2), "2"});
+  in.AddRow({"q - q_default (rad)", Range(6, n), std::to_string(n)});
+  in.AddRow({"dq (rad/s)", Range(6 + n, n), std::to_string(n)});
+  in.AddRow({"previous targets - q_default (rad)", Range(6 + 2 * n, n), std::to_string(n)});
+  in.AddRow({"TG phase (sin, cos of 2π·phase)", Range(6 + 3 * n, 2), "2"});
+  in.Print(std::cout);
+  const auto& mod = j.at("modulation");
+  std::string scales;
+  for (const auto& [name, value] : mod.items())
+    scales += (scales.empty() ? "" : ", ") + name + " " + Fmt("%g", value.get<double>());
+  std::cout << "\noutputs (each clipped to ±1): " << Range(0, n)
+            << " joint target offsets in joint order, times " << Fmt("%g", p.feedback_scale_rad)
+            << " rad; " << Range(n, train::kNumModulations)
+            << " TG modulations Δf, Δstride, Δlift, Δturn, times their scales (" << scales << ")\n"
+            << "joint order: ";
+  for (int i = 0; i < n; ++i) std::cout << (i ? ", " : "") << p.joint_order[i];
+  std::cout << "\nPD: kp " << Fmt("%g", p.kp_Nm_per_rad) << " N·m/rad, kd "
+            << Fmt("%g", p.kd_Nm_s_per_rad) << " N·m·s/rad\n";
+  const auto& pv = p.provenance;
+  if (pv.is_object() && !pv.empty()) {
+    std::cout << "\nprovenance:";
+    for (const char* key :
+         {"trainer", "seed", "iteration", "eval_reward", "wall_s", "git_commit", "git_dirty"})
+      if (pv.contains(key)) std::cout << "\n  " << key << ": " << pv[key].dump();
+    if (pv.contains("command") && pv["command"].is_string())
+      std::cout << "\n  command: " << pv["command"].get<std::string>();
+    std::cout << "\n";
+  }
+}
+
+// One JSON array of observation vectors (or a single vector), each row checked to be `width`
+// numbers (width < 0: whatever the first row has).
+nlohmann::json ReadObservations(const fs::path& obs_file) {
+  std::ifstream in(obs_file);
+  if (!in) throw std::runtime_error(obs_file.string() + ": cannot read");
+  nlohmann::json rows;
+  try {
+    rows = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw std::runtime_error(obs_file.string() + ": expected JSON, got a parse error: " + e.what());
+  }
+  if (rows.is_array() && !rows.empty() && rows[0].is_number()) rows = {rows};  // one vector
+  if (!rows.is_array() || rows.empty() || !rows[0].is_array())
+    throw std::runtime_error(obs_file.string() + ": expected a JSON array of observation vectors");
+  return rows;
+}
+
+Eigen::VectorXd Row(const nlohmann::json& rows, size_t r, int width, const fs::path& obs_file) {
+  const auto& row = rows[r];
+  bool ok = row.is_array() && static_cast<int>(row.size()) == width;
+  for (size_t i = 0; ok && i < row.size(); ++i) ok = row[i].is_number();
+  if (!ok)
+    throw std::runtime_error(obs_file.string() + ": /" + std::to_string(r) + ": expected " +
+                             std::to_string(width) + " numbers, got " + row.dump());
+  Eigen::VectorXd v(width);
+  for (int i = 0; i < width; ++i) v[i] = row[i].get<double>();
+  return v;
+}
+
+void PrintVector(const Eigen::VectorXd& y) {
+  std::string line = "[";
+  char buf[32];
+  for (int i = 0; i < y.size(); ++i) {
+    std::snprintf(buf, sizeof buf, "%.9g", y[i]);
+    line += (i ? ", " : "") + std::string(buf);
+  }
+  std::cout << line << "]\n";
+}
+
 void PrintInfo(const fs::path& file) {
+  if (IsTgPolicy(file)) return PrintTgInfo(file);
   const Loaded l = Load(file);
   const policy::OnnxModel& m = *l.model;
   std::cout << "model: " << m.file().string() << " (opset " << m.opset()
@@ -101,37 +211,21 @@ void PrintInfo(const fs::path& file) {
 }
 
 void PrintEval(const fs::path& file, const fs::path& obs_file) {
-  std::ifstream in(obs_file);
-  if (!in) throw std::runtime_error(obs_file.string() + ": cannot read");
-  nlohmann::json rows;
-  try {
-    rows = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw std::runtime_error(obs_file.string() + ": expected JSON, got a parse error: " + e.what());
+  const nlohmann::json rows = ReadObservations(obs_file);
+  if (IsTgPolicy(file)) {
+    const train::TgPolicyParams p = train::LoadTgPolicy(file);
+    for (size_t r = 0; r < rows.size(); ++r)
+      PrintVector(train::FeedbackOutputs(p, Row(rows, r, p.num_inputs(), obs_file)));
+    return;
   }
-  if (rows.is_array() && !rows.empty() && rows[0].is_number()) rows = {rows};  // one vector
-  if (!rows.is_array() || rows.empty() || !rows[0].is_array())
-    throw std::runtime_error(obs_file.string() + ": expected a JSON array of observation vectors");
   const Loaded l = Load(file, static_cast<int>(rows[0].size()));
   const policy::OnnxModel& m = *l.model;
   auto ws = m.NewWorkspace();
-  Eigen::VectorXd obs(m.input_width()), y(m.output_width());
+  Eigen::VectorXd y(m.output_width());
   for (size_t r = 0; r < rows.size(); ++r) {
-    const auto& row = rows[r];
-    bool ok = row.is_array() && static_cast<int>(row.size()) == m.input_width();
-    for (size_t i = 0; ok && i < row.size(); ++i) ok = row[i].is_number();
-    if (!ok)
-      throw std::runtime_error(obs_file.string() + ": /" + std::to_string(r) + ": expected " +
-                               std::to_string(m.input_width()) + " numbers, got " + row.dump());
-    for (int i = 0; i < m.input_width(); ++i) obs[i] = row[i].get<double>();
+    const Eigen::VectorXd obs = Row(rows, r, m.input_width(), obs_file);
     m.Evaluate(ws, obs.data(), y.data());
-    std::string line = "[";
-    char buf[32];
-    for (int i = 0; i < y.size(); ++i) {
-      std::snprintf(buf, sizeof buf, "%.9g", y[i]);
-      line += (i ? ", " : "") + std::string(buf);
-    }
-    std::cout << line << "]\n";
+    PrintVector(y);
   }
 }
 
@@ -144,7 +238,7 @@ void AddPolicyCommand(CLI::App& app, const GlobalOptions& /*global*/, int& exit_
   auto* info = cmd->add_subcommand(
       "info", "Inputs, outputs, layers, the manifest's observation layout and action meaning");
   auto info_file = std::make_shared<std::string>();
-  info->add_option("file", *info_file, "policy manifest (.json) or network (.onnx)")
+  info->add_option("file", *info_file, "policy manifest (.json), network (.onnx) or tg policy file")
       ->required()
       ->check(CLI::ExistingFile);
   info->callback([&exit_code, info_file] {
@@ -156,7 +250,7 @@ void AddPolicyCommand(CLI::App& app, const GlobalOptions& /*global*/, int& exit_
       "eval", "Print the network's raw outputs for given observations, one JSON array per line");
   auto eval_file = std::make_shared<std::string>();
   auto obs_file = std::make_shared<std::string>();
-  eval->add_option("file", *eval_file, "policy manifest (.json) or network (.onnx)")
+  eval->add_option("file", *eval_file, "policy manifest (.json), network (.onnx) or tg policy file")
       ->required()
       ->check(CLI::ExistingFile);
   eval->add_option("--obs", *obs_file, "JSON array of observation vectors")

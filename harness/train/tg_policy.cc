@@ -130,6 +130,19 @@ TgPolicyParams DefaultTgParams(const sim::RobotModel& model, Gait gait, FootSpac
   return p;
 }
 
+Eigen::VectorXd FeedbackOutputs(const TgPolicyParams& p, const Eigen::VectorXd& input) {
+  const int in = p.num_inputs();
+  if (input.size() != in)
+    throw std::invalid_argument("tg policy: the feedback takes " + std::to_string(in) +
+                                " inputs, got " + std::to_string(input.size()));
+  Eigen::VectorXd z(in);
+  for (int i = 0; i < in; ++i)
+    z[i] = Clip((input[i] - p.obs_mean[i]) / std::max(p.obs_std[i], 1e-8), -5.0, 5.0);
+  Eigen::VectorXd u = p.feedback * z;
+  if (p.feedback_bias.size() != 0) u += p.feedback_bias;
+  return u;
+}
+
 double HeadingOf(const Eigen::Quaterniond& q_WR) {
   const Eigen::Vector3d x = q_WR * Eigen::Vector3d::UnitX();
   return std::atan2(x.y(), x.x());
@@ -259,11 +272,7 @@ void TgPolicy::Act(episode::PolicyState& state, const sim::RobotState& observed,
   x[in - 2] = std::sin(2 * pi * s.phase);
   x[in - 1] = std::cos(2 * pi * s.phase);
   s.last_input = x;
-  Eigen::VectorXd z(in);
-  for (int i = 0; i < in; ++i)
-    z[i] = Clip((x[i] - p_.obs_mean[i]) / std::max(p_.obs_std[i], 1e-8), -5.0, 5.0);
-  Eigen::VectorXd u = p_.feedback * z;
-  if (p_.feedback_bias.size() != 0) u += p_.feedback_bias;
+  const Eigen::VectorXd u = FeedbackOutputs(p_, x);
   Eigen::Vector4d mod;
   for (int m = 0; m < kNumModulations; ++m) mod[m] = Clip(u[n_ + m], -1.0, 1.0);
 

@@ -222,6 +222,12 @@ struct TgState : episode::PolicyState {
   double speed_integral_rad = 0;           // speed-loop integral (rad; cartesian: m/s)
 };
 
+// The feedback's raw outputs u = M · clip((x − mean) / std, ±5) + b for one raw input x (the
+// actor observation, then sin and cos of 2π·phase): n joint entries, then the Δf, ΔA, Δlift and
+// Δturn modulations, before Act clips each to ±1 and scales it. Throws std::invalid_argument
+// when x has not num_inputs() values.
+Eigen::VectorXd FeedbackOutputs(const TgPolicyParams& p, const Eigen::VectorXd& input);
+
 // Heading of the base x axis projected on the world xy plane, rad in (−π, π].
 double HeadingOf(const Eigen::Quaterniond& q_WR);
 

@@ -4,8 +4,16 @@
 
 #include <array>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <regex>
+#include <sstream>
 #include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "tests/temp_dir.h"
 
 namespace {
 
@@ -111,6 +119,54 @@ TEST(Cli, BenchPrintsBothLoops) {
   EXPECT_NE(r.output.find("harness/bare"), std::string::npos);
   const std::regex row("solo8\\s+flat\\s+[0-9]+\\s+[0-9]+\\s+[0-9.]+\\s+[0-9.]+");
   EXPECT_TRUE(std::regex_search(r.output, row)) << r.output;
+}
+
+// `policy info` and `policy eval` read the shipped tg policy files as what they are.
+TEST(Cli, PolicyInfoAndEvalReadATgPolicyFile) {
+  const std::string file =
+      std::string(SOLOBENCH_SOURCE_DIR) + "/robots/solo9/policies/trot/policy.json";
+  const Result info = RunSolobench("policy info " + file);
+  ASSERT_EQ(info.exit_code, 0) << info.output;
+  for (const char* needle :
+       {"tg policy: ", "robot solo9, gait trot, foot space cartesian, 9 joints",
+        "schedule: lag behind FL (cycles) FL 0, FR 0.5, HL 0.5, HR 0; duty factor 0.6",
+        "heading_gain", "feedback: 13 outputs × 35 inputs, without a bias",
+        "TG phase (sin, cos of 2π·phase)", "joint order: FL_HFE, FL_KFE", "PD: kp 40", "git_commit",
+        "command: solobench train"})
+    EXPECT_NE(info.output.find(needle), std::string::npos) << needle << "\n" << info.output;
+
+  // At the normalizer's mean every normalized input is 0, so u is 0; one standard deviation up
+  // input k gives the feedback matrix's column k.
+  std::ifstream in(file);
+  const auto p = nlohmann::json::parse(in);
+  const auto mean = p["normalizer"]["mean"].get<std::vector<double>>();
+  const auto sd = p["normalizer"]["std"].get<std::vector<double>>();
+  const auto m = p["feedback"]["matrix"].get<std::vector<double>>();
+  const int rows = p["feedback"]["rows"], cols = p["feedback"]["cols"];
+  const int k = 7;  // an input in q - q_default
+  std::vector<double> up = mean;
+  up[k] += sd[k];
+  const auto obs = solobench::testing::ProcessTempDir("cli_test_") / "obs.json";
+  std::ofstream(obs) << nlohmann::json({mean, up}).dump();
+  const Result eval = RunSolobench("policy eval " + file + " --obs " + obs.string());
+  ASSERT_EQ(eval.exit_code, 0) << eval.output;
+  std::istringstream lines(eval.output);
+  std::string line0, line1;
+  std::getline(lines, line0);
+  std::getline(lines, line1);
+  const auto u0 = nlohmann::json::parse(line0).get<std::vector<double>>();
+  const auto u1 = nlohmann::json::parse(line1).get<std::vector<double>>();
+  ASSERT_EQ(static_cast<int>(u0.size()), rows);
+  ASSERT_EQ(static_cast<int>(u1.size()), rows);
+  for (int r = 0; r < rows; ++r) {
+    EXPECT_NEAR(u0[r], 0.0, 1e-9) << r;
+    EXPECT_NEAR(u1[r], m[r * cols + k], 1e-7 * (1 + std::abs(m[r * cols + k]))) << r;
+  }
+
+  std::ofstream(obs) << "[[1, 2, 3]]";
+  const Result bad = RunSolobench("policy eval " + file + " --obs " + obs.string());
+  EXPECT_NE(bad.exit_code, 0);
+  EXPECT_NE(bad.output.find("expected 35 numbers"), std::string::npos) << bad.output;
 }
 
 }  // namespace
