@@ -1,5 +1,6 @@
 #include "harness/train/evaluation.h"
 
+#include <cmath>
 #include <cstdio>
 #include <map>
 #include <ostream>
@@ -80,16 +81,21 @@ EvaluationSummary Evaluate(const sim::RobotModel& model, const TgPolicyParams& p
 }
 
 void PrintEvaluation(const EvaluationSummary& s, std::ostream& out) {
-  char buf[512];
+  char buf[512], waist[48];
+  // A robot without a waist has no waist RMS (NaN): say so rather than print "nan".
+  if (std::isnan(s.waist_rms))
+    std::snprintf(waist, sizeof waist, "no waist");
+  else
+    std::snprintf(waist, sizeof waist, "waist RMS %.3f rad", s.waist_rms);
   std::snprintf(buf, sizeof buf,
                 "command vx %.2f m/s, yaw %.2f rad/s: survival %d/%d (%.1f %%); forward speed "
                 "mean %.3f m/s (error %.3f, MAE %.3f); yaw rate mean %.3f rad/s "
-                "(error %.3f, MAE %.3f); waist RMS %.3f rad; gait %s, recognised %.0f %%\n",
+                "(error %.3f, MAE %.3f); %s; gait %s, recognised %.0f %%\n",
                 s.vx_cmd, s.yaw_cmd, s.survived, s.episodes,
                 s.episodes ? 100.0 * s.survived / s.episodes : 0.0, s.forward_speed_mean,
                 s.forward_speed_error, s.forward_speed_mae, s.yaw_rate_mean, s.yaw_rate_error,
-                s.yaw_rate_mae, s.waist_rms,
-                s.majority_gait.empty() ? "-" : s.majority_gait.c_str(), 100.0 * s.gait_match);
+                s.yaw_rate_mae, waist, s.majority_gait.empty() ? "-" : s.majority_gait.c_str(),
+                100.0 * s.gait_match);
   out << buf;
   out << "  gait per episode:";
   for (const auto& g : s.gaits) out << " " << g;

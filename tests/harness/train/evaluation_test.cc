@@ -38,6 +38,8 @@ TEST(Evaluate, FiguresPerCommandAndThreadIndependent) {
   EXPECT_NE(out.str().find("command vx 0.50 m/s, yaw -0.20 rad/s: survival"), std::string::npos)
       << out.str();
   EXPECT_NE(out.str().find("recognised"), std::string::npos);
+  EXPECT_NE(out.str().find("; no waist; gait"), std::string::npos) << out.str();
+  EXPECT_EQ(out.str().find("nan"), std::string::npos) << out.str();
 }
 
 TEST(Evaluate, Solo9ReportsItsWaist) {
@@ -45,6 +47,9 @@ TEST(Evaluate, Solo9ReportsItsWaist) {
   const EvaluationSummary s = Evaluate(m, DefaultTgParams(m, Gait::kTrot), 0.6, -0.4, 1, 3, 6.0, 1);
   ASSERT_EQ(s.survived, 1);
   EXPECT_TRUE(std::isfinite(s.waist_rms));
+  std::ostringstream out;
+  PrintEvaluation(s, out);
+  EXPECT_NE(out.str().find("; waist RMS "), std::string::npos) << out.str();
 }
 
 }  // namespace
