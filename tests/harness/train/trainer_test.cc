@@ -128,6 +128,22 @@ TEST(Trainer, SameSeedSameParametersWithOneAndTwoThreads) {
   EXPECT_NE(Train(c, kRobots, Dir("t3"), false, nullptr).theta, a.theta);
 }
 
+// A run that trains the bias is as deterministic, and its policy file carries the bias.
+TEST(Trainer, BiasRunIsDeterministicAcrossThreads) {
+  TrainConfig c = Tiny();
+  c.gait = "leap";
+  c.feedback_bias = true;
+  c.threads = 1;
+  const TrainResult a = Train(c, kRobots, Dir("bias_t1"), false, nullptr);
+  c.threads = 2;
+  const auto dir = Dir("bias_t2");
+  const TrainResult b = Train(c, kRobots, dir, false, nullptr);
+  EXPECT_EQ(a.theta, b.theta);  // bit-identical
+  EXPECT_EQ(a.best_eval, b.best_eval);
+  const TgPolicyParams p = LoadTgPolicy(dir / "policy.json");
+  ASSERT_EQ(p.feedback_bias.size(), p.num_outputs());
+}
+
 // The cartesian foot space trains as deterministically, and its policy file says so.
 TEST(Trainer, CartesianRunIsDeterministicAcrossThreads) {
   TrainConfig c = Tiny();
