@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <optional>
 
 #include <nlohmann/json.hpp>
 
@@ -53,12 +54,18 @@ std::string ScaleText(const std::vector<double>& scale) {
   return scale.size() == 1 ? out : "[" + out + "]";
 }
 
-// Whether `file` is a tg policy file rather than an ONNX manifest (both are JSON).
-bool IsTgPolicy(const fs::path& file) {
-  if (file.extension() != ".json") return false;
+// The tg policy in `file` when it is one rather than an ONNX manifest (both are JSON): the
+// file is parsed once and read from that parse.
+std::optional<train::TgPolicyParams> TgPolicyIn(const fs::path& file) {
+  if (file.extension() != ".json") return std::nullopt;
   std::ifstream in(file);
-  const auto j = nlohmann::json::parse(in, nullptr, false);
-  return j.is_object() && j.value("format", "") == "solobench-tg-policy";
+  const auto j = nlohmann::ordered_json::parse(in, nullptr, false);
+  if (!j.is_object() || j.value("format", "") != "solobench-tg-policy") return std::nullopt;
+  try {
+    return train::TgParamsFromJson(j);
+  } catch (const std::exception& e) {
+    throw std::runtime_error(file.string() + ": " + e.what());
+  }
 }
 
 std::string Range(int begin, int count) {
@@ -66,8 +73,7 @@ std::string Range(int begin, int count) {
                     : std::to_string(begin) + "-" + std::to_string(begin + count - 1);
 }
 
-void PrintTgInfo(const fs::path& file) {
-  const train::TgPolicyParams p = train::LoadTgPolicy(file);
+void PrintTgInfo(const fs::path& file, const train::TgPolicyParams& p) {
   const int n = static_cast<int>(p.joint_order.size());
   const auto j = train::TgParamsToJson(p);
   std::cout << "tg policy: " << file.string() << "\n"
@@ -119,8 +125,7 @@ void PrintTgInfo(const fs::path& file) {
   }
 }
 
-// One JSON array of observation vectors (or a single vector), each row checked to be `width`
-// numbers (width < 0: whatever the first row has).
+// The --obs file: a JSON array of observation vectors, or a single vector (Row checks each).
 nlohmann::json ReadObservations(const fs::path& obs_file) {
   std::ifstream in(obs_file);
   if (!in) throw std::runtime_error(obs_file.string() + ": cannot read");
@@ -159,7 +164,7 @@ void PrintVector(const Eigen::VectorXd& y) {
 }
 
 void PrintInfo(const fs::path& file) {
-  if (IsTgPolicy(file)) return PrintTgInfo(file);
+  if (const auto tg = TgPolicyIn(file)) return PrintTgInfo(file, *tg);
   const Loaded l = Load(file);
   const policy::OnnxModel& m = *l.model;
   std::cout << "model: " << m.file().string() << " (opset " << m.opset()
@@ -212,10 +217,9 @@ void PrintInfo(const fs::path& file) {
 
 void PrintEval(const fs::path& file, const fs::path& obs_file) {
   const nlohmann::json rows = ReadObservations(obs_file);
-  if (IsTgPolicy(file)) {
-    const train::TgPolicyParams p = train::LoadTgPolicy(file);
+  if (const auto tg = TgPolicyIn(file)) {
     for (size_t r = 0; r < rows.size(); ++r)
-      PrintVector(train::FeedbackOutputs(p, Row(rows, r, p.num_inputs(), obs_file)));
+      PrintVector(train::FeedbackOutputs(*tg, Row(rows, r, tg->num_inputs(), obs_file)));
     return;
   }
   const Loaded l = Load(file, static_cast<int>(rows[0].size()));
