@@ -247,12 +247,25 @@ Eigen::VectorXd TgPolicy::TgOffsets(double phase, const episode::CommandSample& 
     // Bend the knee further (its default sign) and let the hip follow by half.
     off[leg.hfe] += hfe - leg.knee_sign * 0.5 * bend;
     off[leg.kfe] += leg.knee_sign * bend;
+    if (!sw && p_.tg.stance_hold > 0) HoldStanceHeight(k, hfe, &off);
     if (swing) (*swing)[k] = sw;
     if (progress) (*progress)[k] = s;
   }
   if (waist_ >= 0)
     off[waist_] += p_.tg.waist_twist_per_radps * w + p_.tg.waist_rad * std::sin(2 * pi * phase);
   return off;
+}
+
+void TgPolicy::HoldStanceHeight(int k, double hfe, Eigen::VectorXd* off) const {
+  const Leg& leg = legs_[k];
+  Eigen::VectorXd q = default_q_ + *off;
+  Eigen::VectorXd mid = q;
+  mid[leg.hfe] -= hfe;  // the same knee at mid-stance (no sweep)
+  Eigen::Vector3d target = chains_[k].FootInHip(q);
+  target.z() += p_.tg.stance_hold * (chains_[k].FootInHip(mid).z() - target.z());
+  chains_[k].Solve(target, &q);
+  for (int j : {leg.haa, leg.hfe, leg.kfe})
+    if (j >= 0) (*off)[j] = q[j] - default_q_[j];
 }
 
 void TgPolicy::Act(episode::PolicyState& state, const sim::RobotState& observed,

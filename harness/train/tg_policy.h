@@ -9,7 +9,8 @@
 //            the hip). A = stride_rad + stride_per_mps·vx_cmd + ΔA, minus/plus the turn term
 //            (turn_per_radps·yaw_cmd + Δturn) on the left/right legs, plus
 //            stride_per_turn_radps·|yaw_cmd| on all of them. crouch_rad bends every knee
-//            the same way (crawl's lowered base). The waist (solo9) gets waist_rad·sin(2π φ).
+//            the same way (crawl's lowered base). stance_hold keeps stance feet at their
+//            mid-stance height (TgParams). The waist (solo9) gets waist_rad·sin(2π φ).
 //   feedback u = M · clip((x − mean) / std, ±5) + b, x = actor observation (base quaternion xyzw 4,
 //            commands vx and yaw rate 2, q − q_default, dq, previous joint targets − q_default;
 //            REFERENCE.md §2: 30 / 33 / 42 values) followed by the TG phase (sin 2πφ, cos 2πφ).
@@ -135,6 +136,13 @@ struct TgParams {
   // splits the stride between the sides and the sliding feet lose speed; a linear feedback term
   // cannot make it up, since the loss is the same either way round.
   double stride_per_turn_radps = 0;
+  // Joint foot space: share (0–1) of a stance foot's rise along its HFE arc that the knee and hip
+  // take out (inverse kinematics on the leg), so the foot stays at the height it has at
+  // mid-stance. A constant knee makes the foot swing about the hip, higher at the ends of a
+  // sweep: on solo8's default crawl at 0.6 m/s by 7 mm, and by 17 mm on the outer legs of a
+  // −0.4 rad/s turn. The body then rests on the legs nearest mid-stance and the others leave the
+  // ground early and land late, which blurs a crawl's four beats. 0: the plain arc.
+  double stance_hold = 0;
   // Cartesian foot space only (the joint-space stride, lift and crouch are unused there, and so
   // is turn_per_radps on legs with HAA; speed_kp is then m/s per m/s and speed_ki m/s per m).
   double step_m = 0;      // stance displacement added at any command, m
@@ -273,6 +281,10 @@ class TgPolicy : public episode::Policy {
   int n_ = 0;
   int waist_ = -1;
   std::array<Leg, 4> legs_;
+  // Joint foot space: re-solves stance leg k's joints in *off (offsets from the default pose,
+  // its HFE sweep hfe included) so its foot rises stance_hold of the way back to mid-stance
+  // height, keeping the foot's fore-aft position.
+  void HoldStanceHeight(int k, double hfe, Eigen::VectorXd* off) const;
   Eigen::VectorXd CartesianOffsets(double phase, const episode::CommandSample& command,
                                    const Eigen::Vector4d& mod, std::array<bool, 4>* swing,
                                    std::array<double, 4>* progress, double speed_extra, double w,

@@ -53,6 +53,7 @@ constexpr NumberField<TgParams> kTgFields[] = {
     {"waist_twist_per_radps", &TgParams::waist_twist_per_radps, Presence::kSinceLoops},
     {"odometry_scale", &TgParams::odometry_scale, Presence::kSinceLoops},
     {"stride_per_turn_radps", &TgParams::stride_per_turn_radps, Presence::kWhenSet},
+    {"stance_hold", &TgParams::stance_hold, Presence::kWhenSet},
     {"step_m", &TgParams::step_m, Presence::kCartesian},
     {"step_gain", &TgParams::step_gain, Presence::kCartesian},
     {"lift_m", &TgParams::lift_m, Presence::kCartesian},

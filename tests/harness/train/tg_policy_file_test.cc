@@ -36,6 +36,20 @@ TEST(TgPolicyFile, TurnStrideIsWrittenOnlyWhenSet) {
   EXPECT_EQ(tg.stride_per_turn_radps, 0.25);
 }
 
+TEST(TgPolicyFile, StanceHoldIsWrittenOnlyWhenSet) {
+  const sim::RobotModel m = sim::LoadRobotModel(kRobots, "solo8");
+  TgPolicyParams p = DefaultTgParams(m, Gait::kCrawl);
+  EXPECT_FALSE(TgParamsToJson(p)["tg"].contains("stance_hold"));
+  EXPECT_EQ(TgParamsFromJson(TgParamsToJson(p)).tg.stance_hold, 0.0);
+  p.tg.stance_hold = 0.75;
+  const auto j = TgParamsToJson(p);
+  ASSERT_TRUE(j["tg"].contains("stance_hold"));
+  EXPECT_EQ(TgParamsFromJson(j).tg.stance_hold, 0.75);
+  TgParams tg;
+  SetTgParam(&tg, "stance_hold", 1);
+  EXPECT_EQ(tg.stance_hold, 1.0);
+}
+
 TEST(TgPolicyFile, FeedbackBiasIsWrittenOnlyWhereThereIsOne) {
   const sim::RobotModel m = sim::LoadRobotModel(kRobots, "solo8");
   TgPolicyParams p = DefaultTgParams(m, Gait::kLeap);

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 namespace solobench::train {
 namespace {
@@ -98,6 +99,67 @@ TEST(TgPolicy, TurnStrideLengthensEveryLegEitherWayRound) {
   const episode::CommandSample straight{0.6, 0};
   EXPECT_EQ(boosted.TgOffsets(0, straight, Eigen::Vector4d::Zero(), nullptr, nullptr),
             plain.TgOffsets(0, straight, Eigen::Vector4d::Zero(), nullptr, nullptr));
+}
+
+// stance_hold re-solves each stance leg so its foot keeps its mid-stance height in the hip frame
+// along the whole sweep, also on a turn's longer outer strides; the plain arc rises at the ends.
+TEST(TgPolicy, StanceHoldKeepsStanceFeetAtMidStanceHeight) {
+  const std::array<const char*, 4> kLegNames = {"FL", "FR", "HL", "HR"};
+  const sim::RobotModel m = sim::LoadRobotModel(kRobots, "solo8");
+  TgPolicyParams params = DefaultTgParams(m, Gait::kCrawl);
+  params.tg.heading_gain = 0;
+  const TgPolicy arc(params, m);
+  params.tg.stance_hold = 1;
+  const TgPolicy held(params, m);
+  const Eigen::VectorXd q0 = [&] {
+    Eigen::VectorXd q(m.num_dofs());
+    for (int i = 0; i < m.num_dofs(); ++i) q[i] = m.joints[i].default_rad;
+    return q;
+  }();
+  std::array<double, 4> straight_rise{};
+  for (double yaw : {0.0, -0.4}) {
+    const episode::CommandSample cmd{0.6, yaw};
+    std::array<double, 4> low{}, high{}, arc_rise{};
+    low.fill(1e9);
+    high.fill(-1e9);
+    int swing_checked = 0;
+    for (int i = 0; i < 200; ++i) {
+      const double ph = i / 200.0;
+      std::array<bool, 4> sw_arc, sw_held;
+      const Eigen::VectorXd a = arc.TgOffsets(ph, cmd, Eigen::Vector4d::Zero(), &sw_arc, nullptr);
+      const Eigen::VectorXd h = held.TgOffsets(ph, cmd, Eigen::Vector4d::Zero(), &sw_held, nullptr);
+      ASSERT_EQ(sw_arc, sw_held);
+      for (int k = 0; k < 4; ++k) {
+        const LegChain& leg = held.leg_chain(k);
+        if (sw_held[k]) {
+          // Swing legs are left as the plain TG has them.
+          const std::string name = kLegNames[k];
+          for (const char* j : {"_HFE", "_KFE"}) {
+            const int idx = m.JointIndex(name + j);
+            EXPECT_EQ(h[idx], a[idx]) << name << j << " phase " << ph;
+          }
+          ++swing_checked;
+          continue;
+        }
+        const double z = leg.FootInHip(q0 + h).z();
+        low[k] = std::min(low[k], z);
+        high[k] = std::max(high[k], z);
+        const double z_arc = leg.FootInHip(q0 + a).z();
+        arc_rise[k] = std::max(arc_rise[k], z_arc - z);
+      }
+    }
+    EXPECT_GT(swing_checked, 0);
+    for (int k = 0; k < 4; ++k) {
+      EXPECT_LT(high[k] - low[k], 1e-4) << kLegNames[k] << " yaw " << yaw;
+      if (yaw == 0) {
+        EXPECT_GT(arc_rise[k], 0.004) << kLegNames[k];  // what the hold takes out
+        straight_rise[k] = arc_rise[k];
+      } else if (k == 0 || k == 2) {
+        // Turning right, the left legs sweep further and their arc rises more.
+        EXPECT_GT(arc_rise[k], straight_rise[k] + 0.002) << kLegNames[k];
+      }
+    }
+  }
 }
 
 TEST(TgPolicy, FileRoundTripAndBackend) {
