@@ -102,7 +102,12 @@ struct GaitShape {
 // trot: FL+HR at 0, FR+HL at 0.5; leap: front pair 0, hind pair 0.5; both with duty 0.6 (a
 // little overlap of the pairs' stances: with exactly 0.5 the body rolls about the support
 // diagonal and the swing feet strike early, which blurs the contact pattern); crawl: four-beat
-// walk FL 0, HR 0.25, FR 0.5, HL 0.75 (lateral sequence) with duty 0.75.
+// walk FL 0, HR 0.25, FR 0.5, HL 0.75 (lateral sequence) with duty 0.75. A lateral sequence
+// swings each side's two feet one after the other, and a robot without HAA cannot shift its body
+// over the support triangle, so it rolls onto the swing side: the solo8 and solo9 crawls set
+// their config's gait_shape to FL 0, FR 0.25, HL 0.5, HR 0.75 instead, whose swings alternate
+// sides (solo8 open loop at 3 Hz, duty 0.85, straight under Table I: walk recognised in 42 %
+// against 7 % of 40 episodes, roll SD 0.037 against 0.061 rad over 10).
 GaitShape GaitShapeFor(Gait gait);
 // The feet (kFootOrder indices) a gait puts down together: trot FL+HR and FR+HL, leap FL+FR
 // and HL+HR, crawl none (a four-beat walk has no pairs). The reward's pair term uses them.
