@@ -22,32 +22,30 @@ TEST(TgPolicyFile, OlderFilesWithoutTheLoopsLoadWithThemOff) {
   EXPECT_EQ(p.tg.odometry_scale, 1.0);
 }
 
-TEST(TgPolicyFile, TurnStrideIsWrittenOnlyWhenSet) {
+// A field that files hold only when it is set: absent at 0 (and read back as 0), written and
+// read back exactly once set, and settable by name (tg_init).
+void ExpectWrittenOnlyWhenSet(Gait gait, const char* name, double TgParams::*field, double value,
+                              double by_name) {
   const sim::RobotModel m = sim::LoadRobotModel(kRobots, "solo8");
-  TgPolicyParams p = DefaultTgParams(m, Gait::kLeap);
-  EXPECT_FALSE(TgParamsToJson(p)["tg"].contains("stride_per_turn_radps"));
-  EXPECT_EQ(TgParamsFromJson(TgParamsToJson(p)).tg.stride_per_turn_radps, 0.0);
-  p.tg.stride_per_turn_radps = 0.123456789;
+  TgPolicyParams p = DefaultTgParams(m, gait);
+  EXPECT_FALSE(TgParamsToJson(p)["tg"].contains(name)) << name;
+  EXPECT_EQ(TgParamsFromJson(TgParamsToJson(p)).tg.*field, 0.0) << name;
+  p.tg.*field = value;
   const auto j = TgParamsToJson(p);
-  ASSERT_TRUE(j["tg"].contains("stride_per_turn_radps"));
-  EXPECT_EQ(TgParamsFromJson(j).tg.stride_per_turn_radps, 0.123456789);
+  ASSERT_TRUE(j["tg"].contains(name)) << name;
+  EXPECT_EQ(TgParamsFromJson(j).tg.*field, value) << name;
   TgParams tg;
-  SetTgParam(&tg, "stride_per_turn_radps", 0.25);
-  EXPECT_EQ(tg.stride_per_turn_radps, 0.25);
+  SetTgParam(&tg, name, by_name);
+  EXPECT_EQ(tg.*field, by_name) << name;
+}
+
+TEST(TgPolicyFile, TurnStrideIsWrittenOnlyWhenSet) {
+  ExpectWrittenOnlyWhenSet(Gait::kLeap, "stride_per_turn_radps", &TgParams::stride_per_turn_radps,
+                           0.123456789, 0.25);
 }
 
 TEST(TgPolicyFile, StanceHoldIsWrittenOnlyWhenSet) {
-  const sim::RobotModel m = sim::LoadRobotModel(kRobots, "solo8");
-  TgPolicyParams p = DefaultTgParams(m, Gait::kCrawl);
-  EXPECT_FALSE(TgParamsToJson(p)["tg"].contains("stance_hold"));
-  EXPECT_EQ(TgParamsFromJson(TgParamsToJson(p)).tg.stance_hold, 0.0);
-  p.tg.stance_hold = 0.75;
-  const auto j = TgParamsToJson(p);
-  ASSERT_TRUE(j["tg"].contains("stance_hold"));
-  EXPECT_EQ(TgParamsFromJson(j).tg.stance_hold, 0.75);
-  TgParams tg;
-  SetTgParam(&tg, "stance_hold", 1);
-  EXPECT_EQ(tg.stance_hold, 1.0);
+  ExpectWrittenOnlyWhenSet(Gait::kCrawl, "stance_hold", &TgParams::stance_hold, 0.75, 1.0);
 }
 
 TEST(TgPolicyFile, FeedbackBiasIsWrittenOnlyWhereThereIsOne) {

@@ -6,10 +6,18 @@
 #include <cmath>
 #include <string>
 
+#include "metrics/gait.h"
+
 namespace solobench::train {
 namespace {
 
 const std::filesystem::path kRobots = std::filesystem::path(SOLOBENCH_SOURCE_DIR) / "robots";
+
+Eigen::VectorXd DefaultPose(const sim::RobotModel& m) {
+  Eigen::VectorXd q(m.num_dofs());
+  for (int i = 0; i < m.num_dofs(); ++i) q[i] = m.joints[i].default_rad;
+  return q;
+}
 
 // Touchdown phase (swing → stance) of each foot over one TG cycle, in cycles, and stance share.
 void Pattern(const TgPolicy& p, std::array<double, 4>* touchdown, std::array<double, 4>* duty) {
@@ -104,18 +112,13 @@ TEST(TgPolicy, TurnStrideLengthensEveryLegEitherWayRound) {
 // stance_hold re-solves each stance leg so its foot keeps its mid-stance height in the hip frame
 // along the whole sweep, also on a turn's longer outer strides; the plain arc rises at the ends.
 TEST(TgPolicy, StanceHoldKeepsStanceFeetAtMidStanceHeight) {
-  const std::array<const char*, 4> kLegNames = {"FL", "FR", "HL", "HR"};
   const sim::RobotModel m = sim::LoadRobotModel(kRobots, "solo8");
   TgPolicyParams params = DefaultTgParams(m, Gait::kCrawl);
   params.tg.heading_gain = 0;
   const TgPolicy arc(params, m);
   params.tg.stance_hold = 1;
   const TgPolicy held(params, m);
-  const Eigen::VectorXd q0 = [&] {
-    Eigen::VectorXd q(m.num_dofs());
-    for (int i = 0; i < m.num_dofs(); ++i) q[i] = m.joints[i].default_rad;
-    return q;
-  }();
+  const Eigen::VectorXd q0 = DefaultPose(m);
   std::array<double, 4> straight_rise{};
   for (double yaw : {0.0, -0.4}) {
     const episode::CommandSample cmd{0.6, yaw};
@@ -133,7 +136,7 @@ TEST(TgPolicy, StanceHoldKeepsStanceFeetAtMidStanceHeight) {
         const LegChain& leg = held.leg_chain(k);
         if (sw_held[k]) {
           // Swing legs are left as the plain TG has them.
-          const std::string name = kLegNames[k];
+          const std::string name = metrics::kFootOrder[k];
           for (const char* j : {"_HFE", "_KFE"}) {
             const int idx = m.JointIndex(name + j);
             EXPECT_EQ(h[idx], a[idx]) << name << j << " phase " << ph;
@@ -150,13 +153,13 @@ TEST(TgPolicy, StanceHoldKeepsStanceFeetAtMidStanceHeight) {
     }
     EXPECT_GT(swing_checked, 0);
     for (int k = 0; k < 4; ++k) {
-      EXPECT_LT(high[k] - low[k], 1e-4) << kLegNames[k] << " yaw " << yaw;
+      EXPECT_LT(high[k] - low[k], 1e-4) << metrics::kFootOrder[k] << " yaw " << yaw;
       if (yaw == 0) {
-        EXPECT_GT(arc_rise[k], 0.004) << kLegNames[k];  // what the hold takes out
+        EXPECT_GT(arc_rise[k], 0.004) << metrics::kFootOrder[k];  // what the hold takes out
         straight_rise[k] = arc_rise[k];
       } else if (k == 0 || k == 2) {
         // Turning right, the left legs sweep further and their arc rises more.
-        EXPECT_GT(arc_rise[k], straight_rise[k] + 0.002) << kLegNames[k];
+        EXPECT_GT(arc_rise[k], straight_rise[k] + 0.002) << metrics::kFootOrder[k];
       }
     }
   }
@@ -213,8 +216,7 @@ TEST(TgPolicy, OdometryIsTheStanceFootVelocityReversed) {
   for (const char* robot : {"solo8", "solo9", "solo12"}) {
     const sim::RobotModel m = sim::LoadRobotModel(kRobots, robot);
     const TgPolicy p(DefaultTgParams(m, Gait::kTrot), m);
-    Eigen::VectorXd q(m.num_dofs());
-    for (int i = 0; i < m.num_dofs(); ++i) q[i] = m.joints[i].default_rad;
+    const Eigen::VectorXd q = DefaultPose(m);
     const auto X = m.LinkPoses(Eigen::Isometry3d::Identity(), q);
     const double height = X[m.joints[m.JointIndex("FL_HFE")].link].translation().z() -
                           X[m.LinkIndex("FL_FOOT")].translation().z();
