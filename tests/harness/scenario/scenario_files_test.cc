@@ -39,7 +39,7 @@ TEST(ScenarioFilesTest, EveryShippedScenarioLoadsAndExpands) {
       ADD_FAILURE() << e.what();
     }
   }
-  EXPECT_EQ(count, 15);  // paper 5, courses 6, ci 1, sweeps 2, competence 1
+  EXPECT_EQ(count, 16);  // paper 5, courses 6, ci 1, sweeps 2, competence 2
 }
 
 TEST(ScenarioFilesTest, NamesAreUnique) {
@@ -107,6 +107,26 @@ TEST(ScenarioFilesTest, CompetenceCoversEveryShippedPolicy) {
       EXPECT_TRUE(fs::exists(fs::path(SOLOBENCH_SOURCE_DIR) / "robots" / robot / "policies" / gait /
                              "config.json"))
           << robot << " " << gait;
+}
+
+// The friction breakdown: the competence scenario with friction held at six points spanning
+// Table I's range, both commands, the rest of Table I still drawn.
+TEST(ScenarioFilesTest, CompetenceFrictionHoldsFrictionAcrossTableOne) {
+  const LoadedScenario loaded = Load("competence/friction.json");
+  EXPECT_EQ(loaded.spec.episodes, 20);
+  EXPECT_EQ(loaded.spec.seed, Load("competence/policies.json").spec.seed);
+  const std::vector<Condition> conditions = ExpandSweep(loaded);
+  ASSERT_EQ(conditions.size(), 12u);  // 2 commands × 6 frictions
+  const double frictions[] = {0.2, 0.5, 1.0, 1.5, 2.0, 2.5};
+  for (int i = 0; i < 12; ++i) {
+    SCOPED_TRACE(conditions[i].label);
+    ExpectSame(conditions[i].spec.randomization.values.friction, sim::Distribution::Kind::kConstant,
+               frictions[i % 6], frictions[i % 6]);
+    ExpectSame(conditions[i].spec.randomization.values.added_base_mass_kg,
+               sim::Distribution::Kind::kUniform, -0.7, 1.5);  // Table I still drawn
+    EXPECT_DOUBLE_EQ(conditions[i].spec.commands.yaw_rate_rad_s, i < 6 ? -0.4 : 0.0);
+  }
+  EXPECT_EQ(conditions[7].label, "yaw=0 friction=0.5");
 }
 
 TEST(ScenarioFilesTest, SurvivalIsTableTwo) {
