@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <map>
 #include <optional>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 
@@ -111,6 +112,32 @@ std::optional<double> FirstNumber(const std::string& text) {
     if (end != text.c_str() + i) return v;
   }
   return std::nullopt;
+}
+
+std::vector<std::string> SweptAxes(const std::vector<AggregateRow>& rows,
+                                   const std::string& column) {
+  std::vector<std::string> keys;
+  std::map<std::string, std::set<double>> values;
+  for (const auto& r : rows) {
+    if (!r.HasKey(column)) continue;
+    std::istringstream words(r.Key(column));
+    for (std::string w; words >> w;) {
+      const size_t eq = w.find('=');
+      if (eq == std::string::npos || eq == 0) continue;
+      const auto x = FirstNumber(w.substr(eq + 1));
+      if (!x) continue;
+      const std::string key = w.substr(0, eq);
+      if (!values.count(key)) keys.push_back(key);
+      values[key].insert(*x);
+    }
+  }
+  std::vector<std::string> out;
+  for (const auto& k : keys)
+    if (values[k].size() >= 2) out.push_back(k);
+  std::stable_sort(out.begin(), out.end(), [&](const std::string& a, const std::string& b) {
+    return values[a].size() > values[b].size();
+  });
+  return out;
 }
 
 Figure SweepFigure(const std::vector<AggregateRow>& rows, const SweepSpec& spec,

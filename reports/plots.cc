@@ -23,6 +23,7 @@ using detail::FirstNumber;
 using detail::LearningFigure;
 using detail::SurvivalFigure;
 using detail::SweepFigure;
+using detail::SweptAxes;
 using detail::YawRateFigure;
 
 // One CSV line split into fields, with "" quoting.
@@ -144,7 +145,13 @@ std::vector<PlotResult> PlotResults(const std::vector<metrics::EpisodeRecord>& r
     for (const auto& r : records)
       if (r.scenario == scenario) mine.push_back(r);
     AggregateOptions by;
-    by.group_by = {"robot", "variant", "condition_label"};
+    // Gaits apart where the scenario runs several: a trot's survival and a crawl's are not one
+    // figure's point.
+    std::set<std::string> gaits;
+    for (const auto& r : mine) gaits.insert(r.gait);
+    by.group_by = {"robot", "variant"};
+    if (gaits.size() > 1) by.group_by.push_back("gait");
+    by.group_by.push_back("condition_label");
     for (const auto& m : request.sweep_metrics)
       if (m != "survival")
         if (const auto* info = metrics::FindMetric(m)) by.metrics.push_back(*info);
@@ -155,13 +162,20 @@ std::vector<PlotResult> PlotResults(const std::vector<metrics::EpisodeRecord>& r
         options.title.empty() ? scenario + ": survival (mean ± std over repeats)" : options.title;
     Figure survival = SurvivalFigure(rows, "condition_label", titled.title);
     draw(survival, "survival_" + scenario);
-    std::set<double> xs;
-    for (const auto& r : rows)
-      if (const auto x = FirstNumber(r.Key("condition_label"))) xs.insert(*x);
-    if (xs.size() < 2) continue;
+    // A grid over several axes labels its points "yaw=-0.4 friction=0.5": the figure runs
+    // along the axis with the most values, the other axes' words joining the series names.
+    // One axis, or labels without KEY=: the first number in the label.
+    const std::vector<std::string> axes = SweptAxes(rows, "condition_label");
+    if (axes.size() < 2) {
+      std::set<double> xs;
+      for (const auto& r : rows)
+        if (const auto x = FirstNumber(r.Key("condition_label"))) xs.insert(*x);
+      if (xs.size() < 2) continue;
+    }
     for (const auto& m : request.sweep_metrics) {
       SweepSpec spec;
       spec.metric = m;
+      if (axes.size() >= 2) spec.label_key = axes.front();
       Figure sweep = SweepFigure(rows, spec, options.title.empty() ? scenario + ": " + m : "");
       draw(sweep, "sweep_" + m + "_" + scenario);
     }

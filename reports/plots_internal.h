@@ -66,6 +66,11 @@ Figure SurvivalFigure(const std::vector<AggregateRow>& rows, const std::string& 
 Figure SweepFigure(const std::vector<AggregateRow>& rows, const SweepSpec& spec,
                    const std::string& title);
 std::optional<double> FirstNumber(const std::string& text);
+// The KEY of every "KEY=number" word in the rows' `column` that takes two or more distinct
+// numbers: the axes of a grid sweep's labels, the one with the most values first (first seen
+// on ties).
+std::vector<std::string> SweptAxes(const std::vector<AggregateRow>& rows,
+                                   const std::string& column);
 
 // reports/learning_figures.cc
 Figure LearningFigure(const std::vector<LearningCurve>& curves, const std::string& title);

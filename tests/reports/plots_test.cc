@@ -61,5 +61,28 @@ TEST(Plots, ResultsFolderGivesSurvivalSweepAndTrajectoryFigures) {
     for (const auto& f : p.Files()) EXPECT_TRUE(fs::exists(f)) << f;
 }
 
+// A grid over two axes: the sweep figure runs along the axis with more values ("mu", 3 against
+// push's 2), push's words join the series names, and a scenario with two gaits keeps them apart.
+TEST(Plots, GridSweepRunsAlongItsLongestAxisWithGaitsApart) {
+  REQUIRE_GNUPLOT();
+  const fs::path dir = TestDir();
+  auto records = fixtures::Records();
+  for (auto& r : records) {
+    r.condition_label += " mu=" + std::to_string(r.episode);
+    r.gait = r.repeat == 0 ? "trot" : "crawl";
+  }
+  const auto plots = PlotResults(records, ResultPlotsRequest{}, dir / "plots");
+  ASSERT_EQ(plots.size(), 2u);
+  EXPECT_EQ(plots[1].svg.stem().string(), "sweep_survival_push_sweep");
+  ASSERT_EQ(plots[1].series.size(), 8u);  // 2 robots x 2 gaits x 2 pushes
+  EXPECT_EQ(plots[1].series.front(), "solo8 default crawl push=0.5");
+  const std::string script = Slurp(plots[1].script);
+  EXPECT_TRUE(Contains(script, "set xlabel \"mu\"")) << script;
+  // mu = 0, 1, 2 along x for each series
+  const std::string dat = Slurp(plots[1].data);
+  EXPECT_TRUE(Contains(dat, "solo9 default trot push=1.0 (x mean std)")) << dat;
+  EXPECT_EQ(plots[0].series.size(), 4u);  // survival: robot x gait
+}
+
 }  // namespace
 }  // namespace solobench::reports
