@@ -166,7 +166,10 @@ std::vector<PlotResult> PlotResults(const std::vector<metrics::EpisodeRecord>& r
     // along the axis with the most values, the other axes' words joining the series names.
     // One axis, or labels without KEY=: the first number in the label.
     const std::vector<std::string> axes = SweptAxes(rows, "condition_label");
-    if (axes.size() < 2) {
+    std::string label_key;
+    if (axes.size() >= 2) {
+      label_key = axes.front();
+    } else {
       std::set<double> xs;
       for (const auto& r : rows)
         if (const auto x = FirstNumber(r.Key("condition_label"))) xs.insert(*x);
@@ -175,7 +178,7 @@ std::vector<PlotResult> PlotResults(const std::vector<metrics::EpisodeRecord>& r
     for (const auto& m : request.sweep_metrics) {
       SweepSpec spec;
       spec.metric = m;
-      if (axes.size() >= 2) spec.label_key = axes.front();
+      spec.label_key = label_key;
       Figure sweep = SweepFigure(rows, spec, options.title.empty() ? scenario + ": " + m : "");
       draw(sweep, "sweep_" + m + "_" + scenario);
     }
