@@ -39,7 +39,7 @@ TEST(ScenarioFilesTest, EveryShippedScenarioLoadsAndExpands) {
       ADD_FAILURE() << e.what();
     }
   }
-  EXPECT_EQ(count, 16);  // paper 5, courses 6, ci 1, sweeps 2, competence 2
+  EXPECT_EQ(count, 17);  // paper 5, courses 6, ci 1, sweeps 2, competence 3
 }
 
 TEST(ScenarioFilesTest, NamesAreUnique) {
@@ -127,6 +127,28 @@ TEST(ScenarioFilesTest, CompetenceFrictionHoldsFrictionAcrossTableOne) {
     EXPECT_DOUBLE_EQ(conditions[i].spec.commands.yaw_rate_rad_s, i < 6 ? -0.4 : 0.0);
   }
   EXPECT_EQ(conditions[7].label, "yaw=0 friction=0.5");
+}
+
+// The load breakdown: added base mass held at four points spanning Table I's range, at a low
+// and a high friction, both commands; the rest of Table I still drawn.
+TEST(ScenarioFilesTest, CompetenceLoadHoldsMassAcrossTableOne) {
+  const LoadedScenario loaded = Load("competence/load.json");
+  EXPECT_EQ(loaded.spec.episodes, 10);
+  EXPECT_EQ(loaded.spec.seed, Load("competence/policies.json").spec.seed);
+  const std::vector<Condition> conditions = ExpandSweep(loaded);
+  ASSERT_EQ(conditions.size(), 16u);  // 2 commands × 2 frictions × 4 masses
+  const double masses[] = {-0.7, 0.0, 0.75, 1.5};
+  for (int i = 0; i < 16; ++i) {
+    SCOPED_TRACE(conditions[i].label);
+    const sim::RandomizationSpec& r = conditions[i].spec.randomization.values;
+    ExpectSame(r.added_base_mass_kg, sim::Distribution::Kind::kConstant, masses[i % 4],
+               masses[i % 4]);
+    const double friction = (i / 4) % 2 == 0 ? 0.5 : 2.0;
+    ExpectSame(r.friction, sim::Distribution::Kind::kConstant, friction, friction);
+    ExpectSame(r.com_shift_m, sim::Distribution::Kind::kUniform, -0.015, 0.015);  // still drawn
+    EXPECT_DOUBLE_EQ(conditions[i].spec.commands.yaw_rate_rad_s, i < 8 ? -0.4 : 0.0);
+  }
+  EXPECT_EQ(conditions[13].label, "yaw=0 friction=2 mass=0");
 }
 
 TEST(ScenarioFilesTest, SurvivalIsTableTwo) {
