@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
 #include <stdexcept>
 #include <string>
 
@@ -140,6 +142,36 @@ TEST(TrainConfig, GaitShapeRoundTripsAndIsChecked) {
   rejects({{"phase_offset_cycle", {0.0, 0.0, 0.5, 0.5}}}, "phase_offset_cycle and duty_factor");
   rejects({{"phase_offset_cycle", {0.0, 0.0, 0.5, 0.5}}, {"duty_factor", 0.6}, {"duty", 0.6}},
           "phase_offset_cycle and duty_factor");
+}
+
+// Each shipped policy's config.json is the configuration that made it (its provenance holds the
+// same), and one that starts from a parent run keeps that run's config and checkpoint in its
+// own base/ folder, where scripts/train-policies retrains it first.
+TEST(TrainConfig, ShippedConfigsMadeTheirPoliciesAndKeepTheirParents) {
+  namespace fs = std::filesystem;
+  const fs::path root = SOLOBENCH_SOURCE_DIR;
+  const auto read = [](const fs::path& file) {
+    std::ifstream in(file);
+    return nlohmann::ordered_json::parse(in);
+  };
+  int with_parent = 0;
+  for (const std::string robot : {"solo8", "solo9", "solo12"}) {
+    for (const std::string gait : {"trot", "leap", "crawl"}) {
+      SCOPED_TRACE(robot + " " + gait);
+      const fs::path dir = fs::path("robots") / robot / "policies" / gait;
+      const nlohmann::ordered_json config = read(root / dir / "config.json");
+      const nlohmann::ordered_json provenance = read(root / dir / "policy.json").at("provenance");
+      EXPECT_EQ(provenance.at("config"), config);
+      const TrainConfig c = TrainConfigFromJson(config);
+      if (c.init_from.empty()) continue;
+      ++with_parent;
+      EXPECT_EQ(c.init_from, (dir / "base" / "checkpoint.json").string());
+      EXPECT_TRUE(fs::exists(root / c.init_from));
+      EXPECT_TRUE(fs::exists(root / dir / "base" / "config.json"));
+      EXPECT_EQ(provenance.at("parent").at("checkpoint"), c.init_from);
+    }
+  }
+  EXPECT_EQ(with_parent, 2);  // solo9 trot, solo8 leap
 }
 
 }  // namespace
