@@ -171,7 +171,7 @@ TEST(TrainConfig, ShippedConfigsMadeTheirPoliciesAndKeepTheirParents) {
       EXPECT_EQ(provenance.at("parent").at("checkpoint"), c.init_from);
     }
   }
-  EXPECT_EQ(with_parent, 4);  // solo9 trot, solo8 leap, solo8 and solo9 crawl
+  EXPECT_EQ(with_parent, 5);  // solo9 trot and leap, solo8 leap, solo8 and solo9 crawl
 }
 
 }  // namespace
