@@ -40,7 +40,7 @@ Eigen::VectorXd TgPolicy::CartesianOffsets(double phase, const episode::CommandS
   const double turn = p_.tg.turn_gain * w;
   Eigen::VectorXd q = default_q_;
   for (int k = 0; k < 4; ++k) {
-    double ph = phase - p_.shape.phase_offset[k];
+    double ph = phase - p_.shape.LagOf(k, legs_[k].left, command.yaw_rate_rad_s);
     ph -= std::floor(ph);
     // The displacement of a foot planted while the body moves at v and turns at w.
     const Eigen::Vector2d r = foot_default_R_[k].head<2>();

@@ -57,6 +57,13 @@ GaitShape GaitShapeFor(Gait gait) {
   return {};
 }
 
+double GaitShape::LagOf(int k, bool left, double yaw_rate_rad_s) const {
+  // Positive yaw turns left, so the left legs are the inner ones.
+  const bool inner = left ? yaw_rate_rad_s > 0 : yaw_rate_rad_s < 0;
+  if (!inner) return phase_offset[k];
+  return phase_offset[k] + turn_phase_shift[k < 2 ? 0 : 1] * std::abs(yaw_rate_rad_s);
+}
+
 std::vector<std::array<int, 2>> InPhasePairs(Gait gait) {
   switch (gait) {
     case Gait::kTrot:
@@ -229,7 +236,7 @@ Eigen::VectorXd TgPolicy::TgOffsets(double phase, const episode::CommandSample& 
   const double lift = std::max(0.0, p_.tg.lift_rad + mod[2] * p_.modulation.lift_rad);
   for (int k = 0; k < 4; ++k) {
     const Leg& leg = legs_[k];
-    double ph = phase - p_.shape.phase_offset[k];
+    double ph = phase - p_.shape.LagOf(k, leg.left, command.yaw_rate_rad_s);
     ph -= std::floor(ph);
     // Positive yaw (turn left): right legs take longer strides.
     const double a = stride + (leg.left ? -turn : turn);

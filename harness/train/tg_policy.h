@@ -98,6 +98,16 @@ Gait ParseGait(const std::string& name);  // throws std::invalid_argument listin
 struct GaitShape {
   std::array<double, 4> phase_offset{};
   double duty_factor = 0.5;
+  // Extra lag of the turn's inner front and inner hind leg, cycles per rad/s of |yaw-rate
+  // command| (the legs on the side the robot turns towards; none when going straight). A leg
+  // without HAA turns by the stride split, which leaves the inner legs sweeping a short arc
+  // while the outer legs drag the body round, and their touchdowns drift off the gait's grid:
+  // solo8's crawl at −0.4 rad/s put FR's (inner front) touchdowns at 0.35 cycles after FL's
+  // and HR's (inner hind) at 0.63, against 0.25 and 0.75 in its shape (40 held-out episodes).
+  // A negative value moves the leg earlier. Zero for both in files and configs without it.
+  std::array<double, 2> turn_phase_shift{};
+  // Leg k's lag behind FL at yaw-rate command yaw (rad/s), cycles (may leave [0, 1)).
+  double LagOf(int k, bool left, double yaw_rate_rad_s) const;
 };
 // trot: FL+HR at 0, FR+HL at 0.5; leap: front pair 0, hind pair 0.5; both with duty 0.6 (a
 // little overlap of the pairs' stances: with exactly 0.5 the body rolls about the support
@@ -113,10 +123,12 @@ GaitShape GaitShapeFor(Gait gait);
 // and HL+HR, crawl none (a four-beat walk has no pairs). The reward's pair term uses them.
 std::vector<std::array<int, 2>> InPhasePairs(Gait gait);
 // The "gait_shape" object of policy files and training configs:
-// {"phase_offset_cycle": [FL, FR, HL, HR], "duty_factor": d}.
+// {"phase_offset_cycle": [FL, FR, HL, HR], "duty_factor": d, and, when either is non-zero,
+// "turn_phase_shift_cycle_per_radps": [inner front, inner hind]}.
 nlohmann::ordered_json GaitShapeToJson(const GaitShape& shape);
 // Throws std::invalid_argument saying what is wrong: other keys, not four lags, a lag outside
-// [0, 1) cycles, FL's lag not 0, or a duty factor outside [0.05, 0.95].
+// [0, 1) cycles, FL's lag not 0, a duty factor outside [0.05, 0.95], or a turn phase shift
+// that is not two values within ±0.5 cycles per rad/s.
 GaitShape GaitShapeFromJson(const nlohmann::ordered_json& j);
 
 enum class FootSpace { kJoint, kCartesian };

@@ -1,4 +1,5 @@
 // The tg policy's parameter file: JSON in and out (the format is in tg_policy.h).
+#include <cmath>
 #include <fstream>
 #include <stdexcept>
 
@@ -107,15 +108,37 @@ void SetTgParam(TgParams* tg, const std::string& name, double value) {
   throw std::invalid_argument("unknown tg parameter '" + name + "' (allowed: " + names + ")");
 }
 
+constexpr const char* kTurnShiftKey = "turn_phase_shift_cycle_per_radps";
+
 nlohmann::ordered_json GaitShapeToJson(const GaitShape& shape) {
-  return {{"phase_offset_cycle", shape.phase_offset}, {"duty_factor", shape.duty_factor}};
+  nlohmann::ordered_json j = {{"phase_offset_cycle", shape.phase_offset},
+                              {"duty_factor", shape.duty_factor}};
+  // Written only when used, so the files made before it keep their text.
+  if (shape.turn_phase_shift[0] != 0 || shape.turn_phase_shift[1] != 0)
+    j[kTurnShiftKey] = shape.turn_phase_shift;
+  return j;
 }
 
 GaitShape GaitShapeFromJson(const nlohmann::ordered_json& j) {
-  if (!j.is_object() || j.size() != 2 || !j.contains("phase_offset_cycle") ||
+  const size_t keys = j.is_object() && j.contains(kTurnShiftKey) ? 3 : 2;
+  if (!j.is_object() || j.size() != keys || !j.contains("phase_offset_cycle") ||
       !j.contains("duty_factor") || !j["duty_factor"].is_number())
-    throw std::invalid_argument("must be an object with phase_offset_cycle and duty_factor");
+    throw std::invalid_argument(std::string("must be an object with phase_offset_cycle and "
+                                            "duty_factor (and optionally ") +
+                                kTurnShiftKey + ")");
   GaitShape g;
+  if (keys == 3) {
+    const auto& shift = j[kTurnShiftKey];
+    const std::string what = std::string(kTurnShiftKey) +
+                             " must hold 2 values (inner front, inner hind) within ±0.5 "
+                             "cycles per rad/s";
+    if (!shift.is_array() || shift.size() != 2) throw std::invalid_argument(what);
+    for (size_t i = 0; i < 2; ++i) {
+      if (!shift[i].is_number()) throw std::invalid_argument(what);
+      g.turn_phase_shift[i] = shift[i].get<double>();
+      if (!(std::abs(g.turn_phase_shift[i]) <= 0.5)) throw std::invalid_argument(what);
+    }
+  }
   const auto& lags = j["phase_offset_cycle"];
   if (!lags.is_array() || lags.size() != g.phase_offset.size())
     throw std::invalid_argument("phase_offset_cycle must hold 4 values (FL, FR, HL, HR)");

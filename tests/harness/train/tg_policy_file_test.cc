@@ -48,6 +48,33 @@ TEST(TgPolicyFile, StanceHoldIsWrittenOnlyWhenSet) {
   ExpectWrittenOnlyWhenSet(Gait::kCrawl, "stance_hold", &TgParams::stance_hold, 0.75, 1.0);
 }
 
+TEST(TgPolicyFile, TurnPhaseShiftIsWrittenOnlyWhenSetAndChecked) {
+  const sim::RobotModel m = sim::LoadRobotModel(kRobots, "solo8");
+  TgPolicyParams p = DefaultTgParams(m, Gait::kCrawl);
+  const char* key = "turn_phase_shift_cycle_per_radps";
+  EXPECT_FALSE(TgParamsToJson(p)["gait_shape"].contains(key));
+  EXPECT_EQ(TgParamsFromJson(TgParamsToJson(p)).shape.turn_phase_shift,
+            (std::array<double, 2>{0, 0}));
+  p.shape.turn_phase_shift = {-0.25, 0.123456789};
+  const auto j = TgParamsToJson(p);
+  ASSERT_TRUE(j["gait_shape"].contains(key));
+  EXPECT_EQ(TgParamsFromJson(j).shape.turn_phase_shift, p.shape.turn_phase_shift);
+  for (const nlohmann::ordered_json& bad :
+       {nlohmann::ordered_json{0.1}, nlohmann::ordered_json{0.1, 0.6},
+        nlohmann::ordered_json{0.1, "x"}, nlohmann::ordered_json(0.1)}) {
+    auto b = j;
+    b["gait_shape"][key] = bad;
+    try {
+      TgParamsFromJson(b);
+      ADD_FAILURE() << "accepted " << bad.dump();
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find(std::string("gait_shape: ") + key + " must hold 2"),
+                std::string::npos)
+          << e.what();
+    }
+  }
+}
+
 TEST(TgPolicyFile, FeedbackBiasIsWrittenOnlyWhereThereIsOne) {
   const sim::RobotModel m = sim::LoadRobotModel(kRobots, "solo8");
   TgPolicyParams p = DefaultTgParams(m, Gait::kLeap);

@@ -20,15 +20,16 @@ Eigen::VectorXd DefaultPose(const sim::RobotModel& m) {
 }
 
 // Touchdown phase (swing → stance) of each foot over one TG cycle, in cycles, and stance share.
-void Pattern(const TgPolicy& p, std::array<double, 4>* touchdown, std::array<double, 4>* duty) {
+void Pattern(const TgPolicy& p, std::array<double, 4>* touchdown, std::array<double, 4>* duty,
+             const episode::CommandSample& command = {0.5, 0}) {
   const int steps = 1000;
   std::array<bool, 4> prev{}, sw{};
   std::array<int, 4> stance{};
-  p.TgOffsets(-1.0 / steps, {0.5, 0}, Eigen::Vector4d::Zero(), &prev, nullptr);
+  p.TgOffsets(-1.0 / steps, command, Eigen::Vector4d::Zero(), &prev, nullptr);
   touchdown->fill(NAN);
   for (int i = 0; i < steps; ++i) {
     const double ph = static_cast<double>(i) / steps;
-    p.TgOffsets(ph, {0.5, 0}, Eigen::Vector4d::Zero(), &sw, nullptr);
+    p.TgOffsets(ph, command, Eigen::Vector4d::Zero(), &sw, nullptr);
     for (int k = 0; k < 4; ++k) {
       if (prev[k] && !sw[k]) (*touchdown)[k] = ph;
       stance[k] += sw[k] ? 0 : 1;
@@ -54,6 +55,31 @@ TEST(TgPolicy, GaitsHaveTheDocumentedPhaseOffsets) {
     for (int k = 0; k < 4; ++k) {
       EXPECT_NEAR(td[k], c.touchdown[k], 2e-3) << ToString(c.gait) << " foot " << k;
       EXPECT_NEAR(duty[k], c.duty, 2e-3) << ToString(c.gait) << " foot " << k;
+    }
+  }
+}
+
+TEST(TgPolicy, TurnPhaseShiftMovesOnlyTheInnerLegs) {
+  const sim::RobotModel m = sim::LoadRobotModel(kRobots, "solo8");
+  for (FootSpace space : {FootSpace::kJoint, FootSpace::kCartesian}) {
+    TgPolicyParams params = DefaultTgParams(m, Gait::kCrawl, space);
+    params.shape = {{0.0, 0.25, 0.5, 0.75}, 0.8, {-0.25, 0.2}};
+    const TgPolicy p(params, m);
+    struct Case {
+      double yaw;
+      std::array<double, 4> touchdown;  // FL, FR, HL, HR
+    };
+    // −0.4 rad/s turns right: FR and HR are inside, FR 0.1 cycles earlier, HR 0.08 later.
+    // +0.4 rad/s turns left: FL (wrapping to 0.9) and HL move instead.
+    for (const Case& c : {Case{-0.4, {0, 0.15, 0.5, 0.83}}, Case{0.4, {0.9, 0.25, 0.58, 0.75}},
+                          Case{0, {0, 0.25, 0.5, 0.75}}}) {
+      std::array<double, 4> td, duty;
+      Pattern(p, &td, &duty, {0.5, c.yaw});
+      for (int k = 0; k < 4; ++k) {
+        EXPECT_NEAR(td[k], c.touchdown[k], 2e-3)
+            << ToString(space) << " yaw " << c.yaw << " foot " << k;
+        EXPECT_NEAR(duty[k], 0.8, 2e-3) << ToString(space) << " yaw " << c.yaw << " foot " << k;
+      }
     }
   }
 }
