@@ -2,7 +2,8 @@
 // controller, the project's own trained policy type.
 //
 //   phase    one global phase φ ∈ [0, 1) advancing at f = frequency_hz + Δf; leg k runs at
-//            φ_k = φ − phase_offset[k], so it lags FL by phase_offset[k] cycles (see GaitShape)
+//            φ_k = φ − phase_offset[k], so it lags FL by phase_offset[k] cycles, and the inner
+//            legs of a turn by the turn phase shift on top (GaitShape::LagOf)
 //   TG       per leg, joint offsets around the default pose: stance (φ_k < duty) sweeps HFE from
 //            −A to +A (foot front to back) as −A·cos(π s); swing sweeps it back as +A·cos(π s)
 //            and bends the knee by lift·sin(π s) (HFE follows by half, so the foot rises under
@@ -106,7 +107,9 @@ struct GaitShape {
   // and HR's (inner hind) at 0.63, against 0.25 and 0.75 in its shape (40 held-out episodes).
   // A negative value moves the leg earlier. Zero for both in files and configs without it.
   std::array<double, 2> turn_phase_shift{};
-  // Leg k's lag behind FL at yaw-rate command yaw (rad/s), cycles (may leave [0, 1)).
+  // Leg k's (kFootOrder; `left`: on the robot's left side) lag behind FL at the yaw-rate
+  // command yaw_rate_rad_s, cycles: phase_offset[k], plus the shift when the leg is inside the
+  // turn. It may leave [0, 1).
   double LagOf(int k, bool left, double yaw_rate_rad_s) const;
 };
 // trot: FL+HR at 0, FR+HL at 0.5; leap: front pair 0, hind pair 0.5; both with duty 0.6 (a

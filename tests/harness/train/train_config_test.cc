@@ -154,12 +154,13 @@ TEST(TrainConfig, ShippedConfigsMadeTheirPoliciesAndKeepTheirParents) {
     std::ifstream in(file);
     return nlohmann::ordered_json::parse(in);
   };
-  int with_parent = 0, grandparents = 0;
+  int with_parent = 0, with_grandparent = 0;
   for (const std::string robot : {"solo8", "solo9", "solo12"}) {
     for (const std::string gait : {"trot", "leap", "crawl"}) {
       // Down the chain of parents: each folder's config made its policy, and one that starts
       // from a parent run keeps that run, with its own config, in its base/ folder.
-      for (fs::path dir = fs::path("robots") / robot / "policies" / gait;; dir /= "base") {
+      fs::path dir = fs::path("robots") / robot / "policies" / gait;
+      for (int depth = 0;; ++depth, dir /= "base") {
         SCOPED_TRACE(dir.string());
         const nlohmann::ordered_json config = read(root / dir / "config.json");
         const nlohmann::ordered_json provenance = read(root / dir / "policy.json").at("provenance");
@@ -169,7 +170,8 @@ TEST(TrainConfig, ShippedConfigsMadeTheirPoliciesAndKeepTheirParents) {
           EXPECT_FALSE(fs::exists(root / dir / "base")) << "a base/ that nothing starts from";
           break;
         }
-        ++(dir.filename() == "base" ? grandparents : with_parent);
+        if (depth == 0) ++with_parent;
+        if (depth == 1) ++with_grandparent;
         EXPECT_EQ(c.init_from, (dir / "base" / "checkpoint.json").string());
         EXPECT_TRUE(fs::exists(root / c.init_from));
         ASSERT_TRUE(fs::exists(root / dir / "base" / "config.json"));
@@ -177,8 +179,8 @@ TEST(TrainConfig, ShippedConfigsMadeTheirPoliciesAndKeepTheirParents) {
       }
     }
   }
-  EXPECT_EQ(with_parent, 5);   // solo9 trot and leap, solo8 leap, solo8 and solo9 crawl
-  EXPECT_EQ(grandparents, 1);  // solo8 crawl's parent is a fine-tune too
+  EXPECT_EQ(with_parent, 5);       // solo9 trot and leap, solo8 leap, solo8 and solo9 crawl
+  EXPECT_EQ(with_grandparent, 1);  // solo8 crawl's parent is a fine-tune too
 }
 
 }  // namespace
