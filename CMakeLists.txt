@@ -29,6 +29,8 @@ include(cmake/Dependencies.cmake)
 # SOLOBENCH_ROBOTS_DIR so an installed copy can point elsewhere.
 set(SOLOBENCH_ROBOTS_DIR "${CMAKE_CURRENT_SOURCE_DIR}/robots")
 
+# harness/core first: the bottom layer, below metrics, reports, robots and sim
+add_subdirectory(harness/core)
 add_subdirectory(metrics)
 add_subdirectory(reports)
 add_subdirectory(robots)

@@ -20,6 +20,7 @@ function(solobench_test_folder name folder)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
+solobench_test_folder(core_tests harness/core solobench_core)
 solobench_test_folder(robots_tests robots solobench_robots)
 solobench_test_folder(sim_tests harness/sim solobench_sim)
 solobench_test_folder(episode_tests harness/episode solobench_episode)
