@@ -3,7 +3,7 @@
 namespace solobench::metrics {
 
 double Survived(const Trajectory& trajectory) {
-  return trajectory.status == "survived" ? 1.0 : 0.0;
+  return trajectory.status == core::EpisodeStatus::kSurvived ? 1.0 : 0.0;
 }
 
 double EndTime(const Trajectory& trajectory) { return trajectory.end_time_s; }

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "harness/core/status.h"
+
 namespace solobench::metrics {
 
 struct TrajectorySample {
@@ -33,9 +35,9 @@ struct Trajectory {
   int waist_joint = -1;                   // index of solo9's waist in joint order, -1 if none
   std::vector<std::string> foot_names;    // "FL", "FR", "HL", "HR"
   std::vector<TrajectorySample> samples;  // samples[0] at t = 0, then one per control step
-  std::string status;                     // survived, fell, diverged, error
-  std::string reason;                     // the rule that ended it, or the error message
-  double end_time_s = 0;                  // time of the last sample
+  core::EpisodeStatus status = core::EpisodeStatus::kRunning;  // how it ended
+  std::string reason;     // the rule that ended it, or the error message
+  double end_time_s = 0;  // time of the last sample
 };
 
 }  // namespace solobench::metrics

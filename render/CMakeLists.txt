@@ -8,8 +8,7 @@ find_package(PNG REQUIRED)
 file(GLOB RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 add_library(solobench_render ${RENDER_SOURCES})
 target_include_directories(solobench_render PUBLIC ${PROJECT_SOURCE_DIR})
-# solobench_run and solobench_episode are defined after render/; CMake resolves the names at
-# generate time
-target_link_libraries(solobench_render PUBLIC solobench_sim solobench_episode solobench_run
+# solobench_episode is defined after render/; CMake resolves the name at generate time
+target_link_libraries(solobench_render PUBLIC solobench_sim solobench_episode
                                          solobench_metrics
                                        PRIVATE PkgConfig::OSMESA PNG::PNG)

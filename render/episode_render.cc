@@ -49,27 +49,14 @@ std::string TimeTag(double t_s) {
 
 }  // namespace
 
-RenderSubject SubjectFor(const run::EpisodeJob& job, const run::RunResources& resources) {
-  RenderSubject s;
-  s.job = &job;
-  const auto m = resources.models.find(job.robot);
-  const auto p = resources.policies.find({job.robot, job.policy_json});
-  if (m == resources.models.end() || p == resources.policies.end())
-    throw std::out_of_range("no loaded model or policy for robot " + job.robot + " (job " +
-                            job.hash + ")");
-  s.model = m->second.get();
-  s.policy = p->second.get();
-  return s;
-}
-
 int VideoFrameCount(double end_time_s, double fps) {
   return std::max(1, static_cast<int>(std::floor(end_time_s * fps + 1e-9)));
 }
 
 RecordedEpisode RecordEpisode(const RenderSubject& subject, double fps,
                               const std::vector<double>& stills_s, bool contacts) {
-  if (!subject.job || !subject.model || !subject.policy)
-    throw std::invalid_argument("RecordEpisode: the subject lacks a job, model or policy");
+  if (!subject.model || !subject.policy)
+    throw std::invalid_argument("RecordEpisode: the subject lacks a model or policy");
   if (!(fps > 0)) throw std::invalid_argument("RecordEpisode: fps must be > 0");
   const sim::RobotModel& model = *subject.model;
   RecordedEpisode rec;
@@ -142,8 +129,9 @@ RecordedEpisode RecordEpisode(const RenderSubject& subject, double fps,
     }
     last = std::move(fs);
   };
-  rec.outcome = episode::RunEpisode(model, *subject.policy, subject.job->spec, subject.job->seed,
-                                    nullptr, observe);
+  episode::SimulationObserver observer(observe);
+  rec.outcome = episode::RunEpisode(model, *subject.policy, subject.spec, subject.seed,
+                                    {.observer = &observer});
   // frames past the end were taken at the last sample; stills past it show that sample
   const int n = VideoFrameCount(rec.outcome.trajectory.end_time_s, fps);
   if (static_cast<int>(rec.frames.size()) > n) rec.frames.resize(static_cast<size_t>(n));
@@ -321,7 +309,7 @@ RenderResult RenderEpisodes(const std::vector<RenderSubject>& subjects,
     for (const RecordedEpisode& e : recorded) trajs.push_back(&e.outcome.trajectory);
     RasterOptions top = request.raster;
     const auto file = request.out_dir / (request.stem + "_paths.png");
-    WritePng(file, DrawBasePaths(trajs, subjects.front().job->spec.metrics.steady_start_s, top,
+    WritePng(file, DrawBasePaths(trajs, subjects.front().spec.metrics.steady_start_s, top,
                                  recorded.front().ground));
     result.written.push_back(file);
   }
@@ -333,15 +321,13 @@ RenderResult RenderEpisodes(const std::vector<RenderSubject>& subjects,
 void RenderBenchmark(const std::filesystem::path& robots_dir, const std::filesystem::path& tmp_dir,
                      std::ostream& out, int frames) {
   const double fps = 30;
-  run::EpisodeJob job;
-  job.robot = "solo9";
-  job.spec.sim.terrain.kind = sim::TerrainKind::kUneven;
-  job.spec.duration_s = frames / fps;
-  job.spec.policy.backend = "pd_hold";
-  job.seed = 1;
-  job.policy_json = "pd_hold";
-  const run::RunResources resources = run::LoadResources({job}, robots_dir);
-  const RenderSubject subject = SubjectFor(job, resources);
+  RenderSubject subject;
+  subject.spec.sim.terrain.kind = sim::TerrainKind::kUneven;
+  subject.spec.duration_s = frames / fps;
+  subject.spec.policy.backend = "pd_hold";
+  subject.seed = 1;
+  subject.model = std::make_shared<const sim::RobotModel>(sim::LoadRobotModel(robots_dir, "solo9"));
+  subject.policy = episode::MakePolicy(subject.spec.policy, *subject.model);
 
   auto t0 = Clock::now();
   const RecordedEpisode rec = RecordEpisode(subject, fps, {});
@@ -379,8 +365,9 @@ void RenderBenchmark(const std::filesystem::path& robots_dir, const std::filesys
                 "  replay (simulate %.1f s):      %.2f s\n"
                 "  draw alone:                   %.2f s  %.0f frames/s\n"
                 "  draw + MP4 (libx264):         %.2f s  %.0f frames/s  (%.0f kB)\n",
-                raster.width, raster.height, drawn, triangles, context.c_str(), job.spec.duration_s,
-                simulate_s, draw_s, drawn / draw_s, encode_s, drawn / encode_s, bytes / 1e3);
+                raster.width, raster.height, drawn, triangles, context.c_str(),
+                subject.spec.duration_s, simulate_s, draw_s, drawn / draw_s, encode_s,
+                drawn / encode_s, bytes / 1e3);
   out << line;
 }
 

@@ -1,7 +1,8 @@
-// Episode replays: one or more EpisodeJobs run again through RunEpisode (same job, same seed,
-// same bits) with an observer that keeps the scene at the video frame times, then drawn to PNG
-// stills, an MP4 and/or a GIF; several jobs side by side, tiled left to right in one frame; and
-// a top-down picture of the base paths with their fitted turning circles.
+// Episode replays: one or more episodes (a model, a policy, an EpisodeSpec and a seed) run again
+// through RunEpisode (same spec, same seed, same bits as the stored run) with an observer that
+// keeps the scene at the video frame times, then drawn to PNG stills, an MP4 and/or a GIF; several
+// jobs side by side, tiled left to right in one frame; and a top-down picture of the base paths
+// with their fitted turning circles.
 //
 // Frame times: frame k of a video at fps shows t_k = k / fps, for k = 0 … N−1 with
 // N = floor(end_time · fps) (at least 1), so a 1 s episode at 30 fps is 30 frames and a 1 s
@@ -16,24 +17,24 @@
 #include <string>
 #include <vector>
 
+#include <memory>
+
 #include "harness/episode/episode.h"
-#include "harness/run/executor.h"
-#include "harness/run/job.h"
+#include "harness/episode/policy.h"
 #include "render/camera.h"
 #include "render/rasterizer.h"
 #include "render/scene.h"
 
 namespace solobench::render {
 
-// What to replay: a job, its model and its policy (from run::LoadResources).
+// What to replay: everything that decides an episode. A stored run's job gives the same spec
+// and seed, so the replay is that episode, bit for bit.
 struct RenderSubject {
-  const run::EpisodeJob* job = nullptr;
-  const sim::RobotModel* model = nullptr;
-  const episode::Policy* policy = nullptr;
+  std::shared_ptr<const sim::RobotModel> model;
+  std::shared_ptr<const episode::Policy> policy;
+  episode::EpisodeSpec spec;
+  uint64_t seed = 0;
 };
-
-// The subject of `job` in `resources`; throws std::out_of_range naming the robot when missing.
-RenderSubject SubjectFor(const run::EpisodeJob& job, const run::RunResources& resources);
 
 // The scene of one control sample.
 struct FrameScene {

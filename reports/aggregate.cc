@@ -6,18 +6,27 @@
 #include <cmath>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <set>
 #include <stdexcept>
 
+#include "harness/core/rng.h"
+#include "metrics/row_schema.h"
 #include "metrics/statistics.h"
 
 namespace solobench::reports {
 
 namespace {
 
-const char* const kColumns[] = {"job_hash", "scenario",  "robot",           "variant", "gait",
-                                "policy",   "condition", "condition_label", "repeat",  "episode",
-                                "seed",     "status",    "reason"};
+// The key fields a group can be made of: every text and integer field of the row schema.
+std::vector<std::string> GroupColumns() {
+  std::vector<std::string> names;
+  const metrics::EpisodeRecord none;
+  metrics::VisitRowFields(none, [&](const char* name, const auto& v) {
+    if constexpr (!std::is_floating_point_v<std::decay_t<decltype(v)>>) names.push_back(name);
+  });
+  return names;
+}
 
 std::string Join(const std::vector<std::string>& parts, const std::string& sep) {
   std::string out;
@@ -65,17 +74,22 @@ struct GroupLess {
   }
 };
 
-void CountStatus(const std::string& status, StatusCounts& counts) {
-  if (status == "survived")
-    ++counts.survived;
-  else if (status == "fell")
-    ++counts.fell;
-  else if (status == "diverged")
-    ++counts.diverged;
-  else if (status == "error")
-    ++counts.error;
-  else
-    ++counts.other;
+void CountStatus(core::EpisodeStatus status, StatusCounts& counts) {
+  switch (status) {
+    case core::EpisodeStatus::kSurvived:
+      ++counts.survived;
+      break;
+    case core::EpisodeStatus::kFell:
+      ++counts.fell;
+      break;
+    case core::EpisodeStatus::kDiverged:
+      ++counts.diverged;
+      break;
+    case core::EpisodeStatus::kRunning:  // never stored; counted where it cannot go unseen
+    case core::EpisodeStatus::kError:
+      ++counts.error;
+      break;
+  }
 }
 
 AggregateRow Summarise(const std::vector<const metrics::EpisodeRecord*>& group,
@@ -90,7 +104,7 @@ AggregateRow Summarise(const std::vector<const metrics::EpisodeRecord*>& group,
   std::vector<double> survived_pct;
   for (const auto* r : group) {
     CountStatus(r->status, row.status);
-    const bool survived = r->status == "survived";
+    const bool survived = r->status == core::EpisodeStatus::kSurvived;
     auto& [ok, n] = by_repeat[r->repeat];
     ok += survived;
     ++n;
@@ -147,25 +161,23 @@ const MetricSummary* AggregateRow::FindMetric(const std::string& name) const {
 }
 
 std::string RecordColumn(const metrics::EpisodeRecord& r, const std::string& column) {
-  if (column == "job_hash") return r.job_hash;
-  if (column == "scenario") return r.scenario;
-  if (column == "robot") return r.robot;
-  if (column == "variant") return r.variant;
-  if (column == "gait") return r.gait;
-  if (column == "policy") return r.policy;
-  if (column == "condition") return r.condition;
-  if (column == "condition_label") return r.condition_label;
-  if (column == "repeat") return std::to_string(r.repeat);
-  if (column == "episode") return std::to_string(r.episode);
-  if (column == "seed") return std::to_string(r.seed);
-  if (column == "status") return r.status;
-  if (column == "reason") return r.reason;
+  std::optional<std::string> value;
+  metrics::VisitRowFields(r, [&](const char* name, const auto& v) {
+    using T = std::decay_t<decltype(v)>;
+    if constexpr (std::is_same_v<T, core::EpisodeStatus>) {
+      if (column == name) value = core::ToString(v);
+    } else if constexpr (std::is_same_v<T, std::string>) {
+      if (column == name) value = v;
+    } else if constexpr (std::is_integral_v<T>) {
+      if (column == name) value = std::to_string(v);
+    }  // times are measurements, not groups
+  });
+  if (value) return *value;
   const std::string prefix = "condition.";
   if (column.size() > prefix.size() && column.compare(0, prefix.size(), prefix) == 0)
     return ConditionValue(r.condition, column.substr(prefix.size()));
   throw std::invalid_argument("RecordColumn: unknown column '" + column + "'; expected one of [" +
-                              Join({std::begin(kColumns), std::end(kColumns)}, ", ") +
-                              "] or condition.KEY");
+                              Join(GroupColumns(), ", ") + "] or condition.KEY");
 }
 
 std::vector<AggregateRow> GroupBy(const std::vector<metrics::EpisodeRecord>& records,
@@ -230,18 +242,6 @@ bool NaturalLess(const std::string& a, const std::string& b) {
   return a < b;  // equal by value ("01" vs "1"): fall back so the order stays strict
 }
 
-uint64_t SplitMix64::Next() {
-  uint64_t z = (state_ += 0x9e3779b97f4a7c15ULL);
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  return z ^ (z >> 31);
-}
-
-uint64_t SplitMix64::Below(uint64_t n) {
-  __extension__ using u128 = unsigned __int128;
-  return static_cast<uint64_t>((static_cast<u128>(Next()) * n) >> 64);
-}
-
 Interval BootstrapMeanInterval(const std::vector<double>& x, const BootstrapOptions& options) {
   if (options.resamples < 1)
     throw std::invalid_argument("BootstrapMeanInterval: resamples must be >= 1, got " +
@@ -250,7 +250,7 @@ Interval BootstrapMeanInterval(const std::vector<double>& x, const BootstrapOpti
     throw std::invalid_argument("BootstrapMeanInterval: confidence must be in (0, 1), got " +
                                 std::to_string(options.confidence));
   if (x.empty()) return {};
-  SplitMix64 rng(options.seed);
+  core::SplitMix64Stream rng(options.seed);
   std::vector<double> means(static_cast<size_t>(options.resamples));
   for (double& mean : means) {
     double sum = 0;

@@ -61,7 +61,6 @@ struct StatusCounts {
   int fell = 0;
   int diverged = 0;
   int error = 0;
-  int other = 0;  // any status outside the four, kept so that no episode goes missing
 };
 
 struct AggregateRow {
@@ -103,18 +102,6 @@ std::string DefaultTitle(const std::vector<AggregateRow>& rows);
 // Order for labels that embed numbers: "solo8" < "solo12", "push=0.7" < "push=1.0",
 // "2.75 cm" < "2.9 cm". A run of digits with an optional fraction compares by value.
 bool NaturalLess(const std::string& a, const std::string& b);
-
-// SplitMix64 (Steele, Lea, Flood 2014): tiny, fully specified, good enough for resampling.
-class SplitMix64 {
- public:
-  explicit SplitMix64(uint64_t seed) : state_(seed) {}
-  uint64_t Next();
-  // Uniform in [0, n) by the multiply-shift map of Lemire (bias below n / 2^64), n > 0.
-  uint64_t Below(uint64_t n);
-
- private:
-  uint64_t state_;
-};
 
 // Percentile bootstrap interval of the mean of x (NaN values must already be removed).
 // Empty x gives NaN bounds; throws std::invalid_argument for resamples < 1 or a confidence

@@ -2,6 +2,8 @@
 
 #include <set>
 
+#include "metrics/row_schema.h"
+
 namespace solobench::reports {
 
 namespace {
@@ -11,6 +13,13 @@ const char* const kProvenanceColumns[] = {"schema_version", "solobench_version",
 // Metric columns are "<name>_<statistic>"; names end in their unit, statistics come last.
 const char* const kMetricStatistics[] = {"mean",    "std",   "median",   "ci_low",
                                          "ci_high", "count", "nan_count"};
+
+// One key field of an episode row as a cell: numbers in full precision, the status by name.
+std::string Cell(const std::string& v) { return v; }
+std::string Cell(int v) { return std::to_string(v); }
+std::string Cell(uint64_t v) { return std::to_string(v); }
+std::string Cell(core::EpisodeStatus v) { return core::ToString(v); }
+std::string Cell(double v) { return FormatFull(v); }
 
 }  // namespace
 
@@ -55,8 +64,8 @@ void CsvReporter::OnAdd(const std::vector<AggregateRow>& rows, const std::string
   if (rows.empty()) return;  // no header to check an empty table against
   std::vector<std::string> columns = GroupColumns(rows);
   for (const char* c :
-       {"episodes", "repeats", "survived", "fell", "diverged", "error", "other",
-        "survival_mean_pct", "survival_std_pct", "survival_ci_low_pct", "survival_ci_high_pct"})
+       {"episodes", "repeats", "survived", "fell", "diverged", "error", "survival_mean_pct",
+        "survival_std_pct", "survival_ci_low_pct", "survival_ci_high_pct"})
     columns.push_back(c);
   for (const auto& m : rows.front().metrics)
     for (const char* s : kMetricStatistics) columns.push_back(m.info.name + "_" + s);
@@ -66,7 +75,7 @@ void CsvReporter::OnAdd(const std::vector<AggregateRow>& rows, const std::string
     std::vector<std::string> cells;
     for (const auto& key : row.keys) cells.push_back(key.second);
     for (int n : {row.episodes, row.repeats, row.status.survived, row.status.fell,
-                  row.status.diverged, row.status.error, row.status.other})
+                  row.status.diverged, row.status.error})
       cells.push_back(std::to_string(n));
     for (double v : {row.survival_mean_pct, row.survival_std_pct, row.survival_ci_pct.low,
                      row.survival_ci_pct.high})
@@ -87,29 +96,15 @@ void CsvReporter::OnRecords(const std::vector<metrics::EpisodeRecord>& records) 
   std::set<std::string> names;
   for (const auto& r : records)
     for (const auto& [name, value] : r.metrics) names.insert(name);
-  std::vector<std::string> columns = {"job_hash", "scenario",   "robot",     "variant",
-                                      "gait",     "policy",     "condition", "condition_label",
-                                      "repeat",   "episode",    "seed",      "status",
-                                      "reason",   "end_time_s", "wall_s"};
+  std::vector<std::string> columns;
+  metrics::VisitRowFields(records.front(),
+                          [&](const char* name, const auto&) { columns.push_back(name); });
   columns.insert(columns.end(), names.begin(), names.end());
   Header(columns);
 
   for (const auto& r : records) {
-    std::vector<std::string> cells = {r.job_hash,
-                                      r.scenario,
-                                      r.robot,
-                                      r.variant,
-                                      r.gait,
-                                      r.policy,
-                                      r.condition,
-                                      r.condition_label,
-                                      std::to_string(r.repeat),
-                                      std::to_string(r.episode),
-                                      std::to_string(r.seed),
-                                      r.status,
-                                      r.reason,
-                                      FormatFull(r.end_time_s),
-                                      FormatFull(r.wall_s)};
+    std::vector<std::string> cells;
+    metrics::VisitRowFields(r, [&](const char*, const auto& v) { cells.push_back(Cell(v)); });
     for (const auto& name : names) {
       const auto it = r.metrics.find(name);
       cells.push_back(it == r.metrics.end() ? "" : FormatFull(it->second));

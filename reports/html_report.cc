@@ -102,7 +102,7 @@ void Table(std::ostream& out, const std::vector<AggregateRow>& rows) {
         << Cell(std::to_string(r.status.survived), true)
         << Cell(std::to_string(r.status.fell), true)
         << Cell(std::to_string(r.status.diverged), true)
-        << Cell(std::to_string(r.status.error + r.status.other), true);
+        << Cell(std::to_string(r.status.error), true);
     for (const auto& m : r.metrics) out << Cell(MeanStd(m.mean, m.std, m.count), true);
     out << "</tr>\n";
   }
@@ -256,7 +256,7 @@ HtmlReport WriteHtmlReport(const std::vector<metrics::EpisodeRecord>& records,
   Provenance(out, context, request.run_provenance);
 
   int failed = 0;
-  for (const auto& r : records) failed += r.status != "survived";
+  for (const auto& r : records) failed += r.status != core::EpisodeStatus::kSurvived;
   out << "<h2 id=\"tables\">Results</h2>\n<p class=\"note\">" << records.size() << " episodes, "
       << failed << " did not survive. Survival: mean ± sample std over repeats; interval: "
       << "percentile bootstrap over episodes. Metrics: mean ± sample std over episodes.</p>\n";
@@ -296,17 +296,18 @@ HtmlReport WriteHtmlReport(const std::vector<metrics::EpisodeRecord>& records,
            "<th>condition</th><th>repeat</th><th>episode</th><th>seed</th><th>status</th>"
            "<th>reason</th><th>end (s)</th><th>job</th></tr></thead>\n<tbody>\n";
     for (const auto& r : records) {
-      if (r.status == "survived") continue;
+      if (r.status == core::EpisodeStatus::kSurvived) continue;
       out << "<tr class=\"failed\">" << Cell(r.scenario) << Cell(r.robot) << Cell(r.variant)
           << Cell(r.gait) << Cell(r.condition_label) << Cell(std::to_string(r.repeat), true)
           << Cell(std::to_string(r.episode), true) << Cell(std::to_string(r.seed), true)
-          << Cell(r.status) << Cell(r.reason) << Cell(FormatFixed(r.end_time_s, 2), true)
-          << "<td><code>" << HtmlEscape(Short(r.job_hash)) << "</code></td></tr>\n";
+          << Cell(core::ToString(r.status)) << Cell(r.reason)
+          << Cell(FormatFixed(r.end_time_s, 2), true) << "<td><code>"
+          << HtmlEscape(Short(r.job_hash)) << "</code></td></tr>\n";
     }
     out << "</tbody>\n</table></div>\n";
     bool heading = false;
     for (const auto& r : records) {
-      if (r.status == "survived" || r.job_hash.empty()) continue;
+      if (r.status == core::EpisodeStatus::kSurvived || r.job_hash.empty()) continue;
       const std::string key = r.job_hash.size() > 8 ? r.job_hash.substr(0, 8) : r.job_hash;
       for (const auto& f : renders) {
         if (f.filename().string().find(key) == std::string::npos) continue;
@@ -315,7 +316,7 @@ HtmlReport WriteHtmlReport(const std::vector<metrics::EpisodeRecord>& records,
         Media(out, fs::path("renders") / f,
               r.robot + " " + r.variant + " " + r.condition_label + " repeat " +
                   std::to_string(r.repeat) + " episode " + std::to_string(r.episode) + ": " +
-                  r.status + " (" + r.reason + ")");
+                  core::ToString(r.status) + std::string(" (") + r.reason + ")");
       }
     }
   }

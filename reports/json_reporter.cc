@@ -1,5 +1,9 @@
 #include "reports/json_reporter.h"
 
+#include <type_traits>
+
+#include "metrics/row_schema.h"
+
 namespace solobench::reports {
 
 namespace {
@@ -44,9 +48,35 @@ ordered_json ToJson(const RunContext& c) {
   j["start_time_utc"] = c.start_time_utc;
   j["command_line"] = c.command_line;
   j["scenarios"] = ordered_json::array();
-  for (const auto& s : c.scenarios) j["scenarios"].push_back({{"name", s.name}, {"hash", s.hash}});
+  for (const auto& s : c.scenarios) {
+    ordered_json e = {{"name", s.name}, {"hash", s.hash}};
+    if (!s.summary_metrics.empty()) e["summary_metrics"] = s.summary_metrics;
+    if (!s.paper_table.empty()) e["paper_table"] = s.paper_table;
+    if (!s.paper_terrain.empty()) e["paper_terrain"] = s.paper_terrain;
+    j["scenarios"].push_back(e);
+  }
   j["seeds"] = c.seeds;
   return j;
+}
+
+RunContext ContextFromJson(const nlohmann::json& j) {
+  RunContext c;
+  if (!j.is_object()) return c;
+  c.solobench_version = j.value("solobench_version", c.solobench_version);
+  c.git_commit = j.value("git_commit", c.git_commit);
+  c.git_dirty = j.value("git_dirty", false);
+  c.build_type = j.value("build_type", c.build_type);
+  c.compiler = j.value("compiler", c.compiler);
+  c.host = j.value("host", c.host);
+  c.start_time_utc = j.value("start_time_utc", "");
+  c.command_line = j.value("command_line", "");
+  if (j.contains("scenarios") && j["scenarios"].is_array())
+    for (const auto& s : j["scenarios"])
+      c.scenarios.push_back({s.value("name", ""), s.value("hash", ""),
+                             s.value("summary_metrics", std::vector<std::string>{}),
+                             s.value("paper_table", ""), s.value("paper_terrain", "")});
+  if (j.contains("seeds")) c.seeds = j["seeds"].get<std::vector<uint64_t>>();
+  return c;
 }
 
 ordered_json ToJson(const AggregateRow& row) {
@@ -58,8 +88,7 @@ ordered_json ToJson(const AggregateRow& row) {
   j["status"] = {{"survived", row.status.survived},
                  {"fell", row.status.fell},
                  {"diverged", row.status.diverged},
-                 {"error", row.status.error},
-                 {"other", row.status.other}};
+                 {"error", row.status.error}};
   j["survival_pct"] = {{"mean", Number(row.survival_mean_pct)},
                        {"std", Number(row.survival_std_pct)},
                        {"ci_low", Number(row.survival_ci_pct.low)},
@@ -81,21 +110,16 @@ ordered_json ToJson(const AggregateRow& row) {
 
 ordered_json ToJson(const metrics::EpisodeRecord& r) {
   ordered_json j;
-  j["job_hash"] = r.job_hash;
-  j["scenario"] = r.scenario;
-  j["robot"] = r.robot;
-  j["variant"] = r.variant;
-  j["gait"] = r.gait;
-  j["policy"] = r.policy;
-  j["condition"] = r.condition;
-  j["condition_label"] = r.condition_label;
-  j["repeat"] = r.repeat;
-  j["episode"] = r.episode;
-  j["seed"] = r.seed;
-  j["status"] = r.status;
-  j["reason"] = r.reason;
-  j["end_time_s"] = Number(r.end_time_s);
-  j["wall_s"] = Number(r.wall_s);
+  auto field = [&j](const char* name, const auto& v) {
+    using T = std::decay_t<decltype(v)>;
+    if constexpr (std::is_same_v<T, core::EpisodeStatus>)
+      j[name] = core::ToString(v);
+    else if constexpr (std::is_same_v<T, double>)
+      j[name] = Number(v);
+    else
+      j[name] = v;
+  };
+  metrics::VisitRowFields(r, field);
   j["metrics"] = ordered_json::object();
   for (const auto& [name, value] : r.metrics) j["metrics"][name] = Number(value);
   return j;

@@ -33,6 +33,8 @@ class JsonReporter : public Reporter {
 };
 
 nlohmann::ordered_json ToJson(const RunContext& context);
+// The context ToJson wrote (a store's run provenance); missing fields keep their defaults.
+RunContext ContextFromJson(const nlohmann::json& provenance);
 nlohmann::ordered_json ToJson(const AggregateRow& row);
 nlohmann::ordered_json ToJson(const metrics::EpisodeRecord& record);
 

@@ -56,8 +56,9 @@ void JUnitReporter::OnEnd() {
     int failures = 0, errors = 0;
     double time = 0;
     for (const auto* r : rs) {
-      errors += r->status == "error";
-      failures += r->status != "survived" && r->status != "error";
+      errors += r->status == core::EpisodeStatus::kError;
+      failures +=
+          r->status != core::EpisodeStatus::kSurvived && r->status != core::EpisodeStatus::kError;
       time += r->wall_s;
     }
     out_ << "  <testsuite name=\"" << XmlEscape(name) << "\" tests=\"" << rs.size()
@@ -75,13 +76,13 @@ void JUnitReporter::OnEnd() {
       test += "repeat " + std::to_string(r->repeat) + " episode " + std::to_string(r->episode);
       out_ << "    <testcase classname=\"" << XmlEscape(classname) << "\" name=\""
            << XmlEscape(test) << "\" time=\"" << seconds(r->wall_s) << "\"";
-      if (r->status == "survived") {
+      if (r->status == core::EpisodeStatus::kSurvived) {
         out_ << "/>\n";
         continue;
       }
-      const char* tag = r->status == "error" ? "error" : "failure";
-      out_ << ">\n      <" << tag << " type=\"" << XmlEscape(r->status) << "\" message=\""
-           << XmlEscape(r->reason) << "\">seed " << r->seed << ", ended at "
+      const char* tag = r->status == core::EpisodeStatus::kError ? "error" : "failure";
+      out_ << ">\n      <" << tag << " type=\"" << XmlEscape(core::ToString(r->status))
+           << "\" message=\"" << XmlEscape(r->reason) << "\">seed " << r->seed << ", ended at "
            << seconds(r->end_time_s) << " s, job " << XmlEscape(r->job_hash) << "</" << tag
            << ">\n    </testcase>\n";
     }

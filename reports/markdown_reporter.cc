@@ -74,18 +74,19 @@ void MarkdownReporter::OnAdd(const std::vector<AggregateRow>& rows, const std::s
     return;
   }
   const auto columns = GroupColumns(rows);
-  // "other" only appears when some status fell outside the four, which should not happen
-  const bool any_other =
-      std::any_of(rows.begin(), rows.end(), [](const auto& r) { return r.status.other > 0; });
   const int ci_pct = static_cast<int>(std::lround(rows.front().bootstrap.confidence * 100));
 
+  const bool full = !options_.brief;
   std::vector<std::string> header = columns;
-  for (const char* h : {"episodes", "repeats", "survival (%)"}) header.push_back(h);
+  header.push_back("episodes");
+  if (full) header.push_back("repeats");
+  header.push_back("survival (%)");
   header.push_back(std::to_string(ci_pct) + " % CI");
-  for (const char* h : {"survived", "fell", "diverged", "error"}) header.push_back(h);
-  if (any_other) header.push_back("other");
+  if (full)
+    for (const char* h : {"survived", "fell", "diverged", "error"}) header.push_back(h);
   if (options_.metrics)
-    for (const auto& m : rows.front().metrics) header.push_back(MarkdownMetricHeader(m.info));
+    for (const auto& m : rows.front().metrics)
+      header.push_back(full ? MarkdownMetricHeader(m.info) : m.info.name);
 
   TextTable table(header);
   for (size_t c = 0; c < columns.size(); ++c) table.SetAlign(c, TextTable::Align::kLeft);
@@ -93,14 +94,14 @@ void MarkdownReporter::OnAdd(const std::vector<AggregateRow>& rows, const std::s
     std::vector<std::string> cells;
     for (const auto& key : row.keys) cells.push_back(Cell(key.second));
     cells.push_back(std::to_string(row.episodes));
-    cells.push_back(std::to_string(row.repeats));
+    if (full) cells.push_back(std::to_string(row.repeats));
     // two decimals, as the paper prints its tables
     cells.push_back(MeanStd(row.survival_mean_pct, row.survival_std_pct, 2));
     cells.push_back("[" + FormatFixed(row.survival_ci_pct.low, 1) + ", " +
                     FormatFixed(row.survival_ci_pct.high, 1) + "]");
-    for (int n : {row.status.survived, row.status.fell, row.status.diverged, row.status.error})
-      cells.push_back(std::to_string(n));
-    if (any_other) cells.push_back(std::to_string(row.status.other));
+    if (full)
+      for (int n : {row.status.survived, row.status.fell, row.status.diverged, row.status.error})
+        cells.push_back(std::to_string(n));
     if (options_.metrics)
       for (const auto& m : row.metrics) cells.push_back(MetricCell(m));
     table.AddRow(std::move(cells));
@@ -112,7 +113,7 @@ void MarkdownReporter::OnAdd(const std::vector<AggregateRow>& rows, const std::s
 void MarkdownReporter::OnRecords(const std::vector<metrics::EpisodeRecord>& records) {
   std::vector<const metrics::EpisodeRecord*> failed;
   for (const auto& r : records)
-    if (r.status != "survived") failed.push_back(&r);
+    if (r.status != core::EpisodeStatus::kSurvived) failed.push_back(&r);
   out_ << "## Episodes that did not survive (" << failed.size() << " of " << records.size()
        << ")\n\n";
   if (failed.empty()) return;
@@ -122,8 +123,8 @@ void MarkdownReporter::OnRecords(const std::vector<metrics::EpisodeRecord>& reco
   for (const auto* r : failed)
     table.AddRow({Cell(r->scenario), Cell(r->robot), Cell(r->variant), Cell(r->gait),
                   Cell(r->condition_label), std::to_string(r->repeat), std::to_string(r->episode),
-                  std::to_string(r->seed), Cell(r->status), FormatFixed(r->end_time_s, 2),
-                  Cell(r->reason)});
+                  std::to_string(r->seed), Cell(core::ToString(r->status)),
+                  FormatFixed(r->end_time_s, 2), Cell(r->reason)});
   table.Print(out_, /*markdown=*/true);
   out_ << "\n";
 }

@@ -13,6 +13,7 @@ namespace solobench::reports {
 struct MarkdownOptions {
   bool provenance = true;  // the list under the heading
   bool metrics = true;     // one column per metric after the survival columns
+  bool brief = false;      // a terminal's table: no repeats and status counts, short headers
   std::string heading = "solobench report";
 };
 

@@ -12,9 +12,14 @@ namespace solobench::reports {
 // Bumped whenever a field of the JSON or CSV reports changes meaning or disappears.
 inline constexpr int kReportSchemaVersion = 1;
 
+// A scenario of the run, with what its reports need to know of it (the store keeps this in the
+// run's provenance, so `report` needs no scenario file).
 struct ScenarioInfo {
   std::string name;
-  std::string hash;  // hash of the scenario's canonical JSON (hex)
+  std::string hash;                          // hash of the scenario's canonical JSON (hex)
+  std::vector<std::string> summary_metrics;  // the printed table's metrics; empty: the default
+  std::string paper_table;                   // "II", "III" or "" (paper_tables.tex)
+  std::string paper_terrain;                 // Table II: the terrain column its groups fill
 };
 
 struct RunContext {

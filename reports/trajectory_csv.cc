@@ -105,7 +105,7 @@ void WriteTrajectoryIndexLine(const metrics::EpisodeRecord& r, const std::string
   out << CsvField(file) << "," << r.job_hash << "," << CsvField(r.scenario) << ","
       << CsvField(r.robot) << "," << CsvField(r.variant) << "," << CsvField(r.gait) << ","
       << CsvField(r.condition_label) << "," << r.repeat << "," << r.episode << "," << r.seed << ","
-      << CsvField(r.status) << "\n";
+      << CsvField(core::ToString(r.status)) << "\n";
 }
 
 }  // namespace solobench::reports

@@ -7,8 +7,7 @@
 #include <sstream>
 
 #include "harness/cli/cli.h"
-#include "harness/run/executor.h"
-#include "harness/run/expand.h"
+#include "harness/run/plan.h"
 #include "render/episode_render.h"
 
 namespace solobench::cli {
@@ -46,17 +45,18 @@ std::string JobLine(const run::EpisodeJob& j, size_t k) {
   std::ostringstream s;
   s << "  " << k << ": " << j.robot << "/" << j.variant << " " << j.gait
     << (j.condition_label.empty() ? "" : " [" + j.condition_label + "]") << " repeat " << j.repeat
-    << " episode " << j.episode << " seed " << j.seed << " job " << j.hash;
+    << " episode " << j.episode << " seed " << j.seed << " job " << j.job_hash;
   return s.str();
 }
 
 int Render(const RenderCliOptions& o, const GlobalOptions& global) {
-  scenario::LoadOptions load;
-  load.sets = o.sets;
-  load.robots_dir = global.robots_dir;
-  const scenario::LoadedScenario loaded = scenario::LoadScenario(o.file, load);
-  const auto conditions = scenario::ExpandSweep(loaded);
-  const std::vector<run::EpisodeJob> all = run::ExpandJobs(loaded, conditions, 0, {});
+  run::PlanOptions options;
+  options.sets = o.sets;
+  options.robots_dir = global.robots_dir;
+  const run::Plan plan = run::MakePlan({o.file}, options);
+  run::ThrowIfProblems(plan);
+  const scenario::LoadedScenario& loaded = plan.scenarios.front().loaded;
+  const std::vector<run::EpisodeJob>& all = plan.jobs;
 
   // filters, then the one job asked for
   std::vector<const run::EpisodeJob*> jobs;
@@ -69,7 +69,7 @@ int Render(const RenderCliOptions& o, const GlobalOptions& global) {
   if (!o.job.empty()) {
     // a whole hash or a prefix that names one job
     for (const auto* j : jobs) {
-      if (j->hash.rfind(o.job, 0) != 0) continue;
+      if (j->job_hash.rfind(o.job, 0) != 0) continue;
       if (chosen) throw std::runtime_error("--job " + o.job + " matches several jobs");
       chosen = j;
     }
@@ -144,17 +144,16 @@ int Render(const RenderCliOptions& o, const GlobalOptions& global) {
   stem += "_r" + std::to_string(chosen->repeat) + "e" + std::to_string(chosen->episode);
   req.stem = Safe(stem);
 
-  std::vector<run::EpisodeJob> copies;
-  for (const auto* j : shown) copies.push_back(*j);
-  const run::RunResources resources = run::LoadResources(copies, global.robots_dir);
   std::vector<render::RenderSubject> subjects;
-  for (const auto& j : copies) subjects.push_back(render::SubjectFor(j, resources));
-  for (size_t i = 0; i < copies.size(); ++i)
-    std::cerr << "solobench render:" << JobLine(copies[i], chosen->index).substr(1) << "\n";
+  for (const auto* j : shown) {
+    const run::JobResources r = run::ResourcesFor(*j, plan.resources);
+    subjects.push_back({r.model, r.policy, j->spec, j->seed});
+    std::cerr << "solobench render:" << JobLine(*j, chosen->index).substr(1) << "\n";
+  }
   const render::RenderResult res = render::RenderEpisodes(subjects, req);
   for (size_t i = 0; i < res.outcomes.size(); ++i)
-    std::cerr << "  " << copies[i].robot << "/" << copies[i].variant << ": "
-              << sim::ToString(res.outcomes[i].status) << " at "
+    std::cerr << "  " << shown[i]->robot << "/" << shown[i]->variant << ": "
+              << core::ToString(res.outcomes[i].status) << " at "
               << res.outcomes[i].trajectory.end_time_s << " s"
               << (res.outcomes[i].reason.empty() ? "" : " (" + res.outcomes[i].reason + ")")
               << "\n";

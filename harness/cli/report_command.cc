@@ -2,6 +2,7 @@
 // `solobench export DIR` writes its episode rows as CSV or JSONL.
 // `report DIR --plots` also draws DIR/plots/ (gnuplot); `--html` writes DIR/html/index.html with
 // its plots, renders and failed-episode gallery.
+#include <algorithm>
 #include <fstream>
 #include <iostream>
 
@@ -9,7 +10,7 @@
 #include "harness/run/outputs.h"
 #include "harness/run/result_store.h"
 #include "reports/csv_reporter.h"
-#include "reports/html_report.h"
+#include "reports/formats.h"
 #include "reports/json_reporter.h"
 #include "reports/plots.h"
 
@@ -25,38 +26,9 @@ std::filesystem::path StoreIn(const std::string& dir) {
 
 // The provenance of the newest run in the store, which the report restates.
 reports::RunContext ContextOf(const run::ResultStore& store) {
-  reports::RunContext c;
   const auto runs = store.RunProvenance();
-  if (runs.empty()) return c;
-  const auto j = nlohmann::json::parse(runs.back(), nullptr, false);
-  if (j.is_discarded()) return c;
-  c.solobench_version = j.value("solobench_version", c.solobench_version);
-  c.git_commit = j.value("git_commit", c.git_commit);
-  c.git_dirty = j.value("git_dirty", false);
-  c.build_type = j.value("build_type", c.build_type);
-  c.compiler = j.value("compiler", c.compiler);
-  c.host = j.value("host", c.host);
-  c.start_time_utc = j.value("start_time_utc", "");
-  c.command_line = j.value("command_line", "");
-  if (j.contains("scenarios"))
-    for (const auto& s : j["scenarios"])
-      c.scenarios.push_back({s.value("name", ""), s.value("hash", "")});
-  if (j.contains("seeds")) c.seeds = j["seeds"].get<std::vector<uint64_t>>();
-  return c;
-}
-
-// Learning curves of the (robot, gait) pairs the records hold, where training left one.
-std::vector<std::pair<std::string, std::filesystem::path>> LearningCurves(
-    const std::vector<metrics::EpisodeRecord>& records, const std::filesystem::path& robots_dir) {
-  std::vector<std::pair<std::string, std::filesystem::path>> out;
-  for (const auto& r : records) {
-    const auto file = robots_dir / r.robot / "policies" / r.gait / "learning_curve.csv";
-    const std::string label = r.robot + " " + r.gait;
-    bool seen = false;
-    for (const auto& [l, f] : out) seen |= l == label;
-    if (!seen && !r.gait.empty() && std::filesystem::exists(file)) out.emplace_back(label, file);
-  }
-  return out;
+  if (runs.empty()) return {};
+  return reports::ContextFromJson(nlohmann::json::parse(runs.back(), nullptr, false));
 }
 
 }  // namespace
@@ -67,13 +39,15 @@ void AddReportCommand(CLI::App& app, const GlobalOptions& global, int& exit_code
   auto group_by = std::make_shared<std::vector<std::string>>();
   auto* cmd = app.add_subcommand("report", "Regenerate the reports of a results folder");
   cmd->add_option("dir", *dir, "results folder (holds results.sqlite)")->required();
-  cmd->add_option("--format", *formats, "comma-separated: md,csv,json,tex")->capture_default_str();
+  cmd->add_option("--format", *formats, "comma-separated: md,csv,json,tex,html,junit")
+      ->capture_default_str();
   cmd->add_option("--group-by", *group_by,
                   "record columns (scenario, robot, variant, gait, policy, condition_label, "
                   "condition.KEY, ...)");
   auto html = std::make_shared<bool>(false);
   auto plots = std::make_shared<bool>(false);
-  cmd->add_flag("--html", *html, "also write DIR/html/index.html with its plots and renders");
+  cmd->add_flag("--html", *html,
+                "also write DIR/html/index.html with its plots and renders (as --format html)");
   cmd->add_flag("--plots", *plots, "also draw the plots into DIR/plots/ (needs gnuplot)");
   cmd->callback([=, &global, &exit_code] {
     run::ResultStore store(StoreIn(*dir), run::ResultStore::Mode::kReadOnly);
@@ -81,28 +55,24 @@ void AddReportCommand(CLI::App& app, const GlobalOptions& global, int& exit_code
     const auto context = ContextOf(store);
     run::OutputRequest req;
     req.dir = *dir;
-    req.formats = run::ParseFormats(*formats);
+    req.formats = reports::ParseFormats(*formats);
+    if (*html && std::find(req.formats.begin(), req.formats.end(), "html") == req.formats.end())
+      req.formats.push_back("html");
     req.group_by = *group_by;
-    run::WriteOutputs(records, context, req, std::cout);
-    reports::ResultPlotsRequest plot_request;
-    plot_request.trajectories_dir = std::filesystem::path(*dir) / "trajectories";
-    plot_request.learning_curves = LearningCurves(records, global.robots_dir);
+    req.run_provenance = store.RunProvenance();
+    req.robots_dir = global.robots_dir;
+    const auto written = run::WriteOutputs(records, context, req, std::cout);
     if (*plots) {
+      reports::ResultPlotsRequest plot_request;
+      plot_request.trajectories_dir = std::filesystem::path(*dir) / "trajectories";
+      plot_request.learning_curves = run::LearningCurves(records, global.robots_dir);
       const auto drawn =
           reports::PlotResults(records, plot_request, std::filesystem::path(*dir) / "plots");
       std::cout << "drew " << drawn.size() << " plots in " << *dir << "/plots\n";
     }
-    if (*html) {
-      reports::HtmlReportRequest h;
-      h.results_dir = *dir;
-      if (!group_by->empty()) h.groupings = {*group_by};
-      h.run_provenance = store.RunProvenance();
-      h.plot_request = plot_request;
-      const auto page =
-          reports::WriteHtmlReport(records, context, h, std::filesystem::path(*dir) / "html");
-      std::cout << "wrote " << page.index.string() << " (" << page.plots.size() << " plots, "
-                << page.renders.size() << " renders)\n";
-    }
+    std::cout << "wrote";
+    for (const auto& p : written) std::cout << " " << p.lexically_relative(*dir).string();
+    std::cout << " in " << *dir << "\n";
     exit_code = 0;
   });
 

@@ -8,10 +8,10 @@
 #include <thread>
 
 #include "harness/cli/cli.h"
-#include "harness/run/executor.h"
-#include "harness/run/expand.h"
 #include "harness/run/outputs.h"
+#include "harness/run/plan.h"
 #include "render/episode_render.h"
+#include "reports/formats.h"
 #include "reports/json_reporter.h"
 #include "reports/provenance.h"
 #include "reports/trajectory_csv.h"
@@ -68,10 +68,10 @@ void RenderChosen(const std::vector<run::EpisodeJob>& jobs,
   const std::set<std::string> first = run::FirstJobsPerGroup(jobs, o.render);
   int rendered = 0;
   for (const auto& job : jobs) {
-    const auto it = by_hash.find(job.hash);
+    const auto it = by_hash.find(job.job_hash);
     if (it == by_hash.end()) continue;  // not finished (interrupted)
-    const bool failed = it->second->status != "survived";
-    if (!first.count(job.hash) && !(o.render_failed && failed)) continue;
+    const bool failed = it->second->status != core::EpisodeStatus::kSurvived;
+    if (!first.count(job.job_hash) && !(o.render_failed && failed)) continue;
     render::RenderRequest req;
     const scenario::RenderSection& look = looks.at(job.scenario);
     req.raster.width = look.width;
@@ -83,10 +83,11 @@ void RenderChosen(const std::vector<run::EpisodeJob>& jobs,
     req.fps = look.fps;
     req.out_dir = dir / "renders";
     req.stem = job.robot + "-" + job.variant + "_" + job.gait + "_r" + std::to_string(job.repeat) +
-               "e" + std::to_string(job.episode) + "_" + job.hash.substr(0, 8);
+               "e" + std::to_string(job.episode) + "_" + job.job_hash.substr(0, 8);
     req.mp4 = true;
     req.stills_s = {failed ? it->second->end_time_s : 0.5 * job.spec.duration_s};
-    render::RenderEpisodes({render::SubjectFor(job, resources)}, req);
+    const run::JobResources r = run::ResourcesFor(job, resources);
+    render::RenderEpisodes({{r.model, r.policy, job.spec, job.seed}}, req);
     ++rendered;
   }
   if (rendered)
@@ -94,28 +95,29 @@ void RenderChosen(const std::vector<run::EpisodeJob>& jobs,
 }
 
 int Run(const RunCliOptions& o, const GlobalOptions& global, const std::vector<std::string>& argv) {
-  scenario::LoadOptions load;
-  load.sets = o.sets;
-  load.robots_dir = global.robots_dir;
-  run::ExpandOptions expand;
-  expand.episodes_override = o.episodes;
-  if (!o.shard.empty()) run::ParseShard(o.shard, &expand);
+  run::PlanOptions plan_options;
+  plan_options.sets = o.sets;
+  plan_options.robots_dir = global.robots_dir;
+  plan_options.expand.episodes_override = o.episodes;
+  if (!o.shard.empty()) run::ParseShard(o.shard, &plan_options.expand);
 
-  // load everything first: a bad file fails now, with every problem listed
-  std::vector<run::EpisodeJob> jobs;
+  // plan everything first: a bad file fails now, with every problem listed
+  const run::Plan plan = run::MakePlan({o.files.begin(), o.files.end()}, plan_options);
+  run::ThrowIfProblems(plan);
+  const std::vector<run::EpisodeJob>& jobs = plan.jobs;
+  const run::RunResources& resources = plan.resources;
   reports::RunContext context = reports::CollectProvenance(SOLOBENCH_SOURCE_DIR, argv);
   std::vector<std::string> formats;
   std::vector<std::string> group_by;
   std::map<std::string, scenario::RenderSection> looks;  // per scenario name
-  for (const auto& file : o.files) {
-    const scenario::LoadedScenario loaded = scenario::LoadScenario(file, load);
-    const auto conditions = scenario::ExpandSweep(loaded);
-    auto more = run::ExpandJobs(loaded, conditions, jobs.size(), expand);
-    context.scenarios.push_back({loaded.spec.name, run::ScenarioHash(loaded.spec)});
+  for (const run::PlannedScenario& planned : plan.scenarios) {
+    const scenario::LoadedScenario& loaded = planned.loaded;
+    const scenario::OutputSpec& outputs = loaded.spec.outputs;
+    context.scenarios.push_back({loaded.spec.name, planned.hash, outputs.summary_metrics,
+                                 outputs.paper_table.table, outputs.paper_table.terrain});
     looks[loaded.spec.name] = loaded.spec.render;
     context.seeds.push_back(loaded.spec.seed);
-    for (const auto f : loaded.spec.outputs.formats)
-      formats.push_back(scenario::OutputFormatNames()[static_cast<size_t>(f)]);
+    for (const auto& f : outputs.formats) formats.push_back(reports::CanonicalFormat(f));
     if (group_by.empty()) {
       if (o.files.size() > 1) group_by.push_back("scenario");
       for (const auto k : loaded.spec.outputs.group_by) {
@@ -123,9 +125,8 @@ int Run(const RunCliOptions& o, const GlobalOptions& global, const std::vector<s
         group_by.push_back(key == "condition" ? "condition_label" : key);
       }
     }
-    for (auto& j : more) jobs.push_back(std::move(j));
   }
-  if (!o.formats.empty()) formats = run::ParseFormats(o.formats);
+  if (!o.formats.empty()) formats = reports::ParseFormats(o.formats);
   const std::filesystem::path dir =
       o.out.empty() ? std::filesystem::path("results") / context.scenarios.front().name
                     : std::filesystem::path(o.out);
@@ -134,7 +135,6 @@ int Run(const RunCliOptions& o, const GlobalOptions& global, const std::vector<s
     throw std::runtime_error(db.string() +
                              " exists: add --resume to continue that run, or choose another --out");
   std::filesystem::create_directories(dir);
-  const run::RunResources resources = run::LoadResources(jobs, global.robots_dir);
 
   run::ResultStore store(db);
   const int64_t run_id =
@@ -156,7 +156,7 @@ int Run(const RunCliOptions& o, const GlobalOptions& global, const std::vector<s
 
   // reports cover this run's jobs: everything stored for them, resumed ones included
   std::set<std::string> mine;
-  for (const auto& j : jobs) mine.insert(j.hash);
+  for (const auto& j : jobs) mine.insert(j.job_hash);
   std::vector<metrics::EpisodeRecord> records;
   for (auto& r : store.Records())
     if (mine.count(r.job_hash)) records.push_back(std::move(r));
@@ -166,6 +166,8 @@ int Run(const RunCliOptions& o, const GlobalOptions& global, const std::vector<s
   req.dir = dir;
   req.formats = formats;
   req.group_by = group_by;
+  req.run_provenance = store.RunProvenance();
+  req.robots_dir = global.robots_dir;
   const auto written = run::WriteOutputs(records, context, req, std::cout);
   std::cerr << "wrote";
   for (const auto& p : written) std::cerr << " " << p.filename().string();
@@ -188,7 +190,8 @@ void AddRunCommand(CLI::App& app, const GlobalOptions& global, int& exit_code) {
       ->check(CLI::PositiveNumber);
   cmd->add_flag("--resume", o->resume, "continue the run in --out, skipping stored episodes");
   cmd->add_option("--shard", o->shard, "run only shard i of N (i/N), for job arrays");
-  cmd->add_option("--format", o->formats, "report formats, comma-separated: md,csv,json,tex,junit");
+  cmd->add_option("--format", o->formats,
+                  "report formats, comma-separated: md,csv,json,tex,html,junit");
   cmd->add_option("--render", o->render,
                   "render the first N episodes of each group into DIR/renders/ (MP4 + still)")
       ->check(CLI::NonNegativeNumber);

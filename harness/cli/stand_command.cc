@@ -90,7 +90,7 @@ StandRow RunOne(const sim::RobotModel& model, const std::string& variant, const 
     if (waist >= 0) max_waist = std::max(max_waist, std::abs(st.q[waist]));
     Fold(row.digest, st);
   }
-  if (!row.end.done()) row.end.status = sim::EpisodeStatus::kSurvived;
+  if (!row.end.done()) row.end.status = core::EpisodeStatus::kSurvived;
   const auto& st = s.state();
   row.height_m = st.p_WR.z() - s.world().terrain().HeightAt(st.p_WR.x(), st.p_WR.y());
   row.drift_m = (st.p_WR - p0).head<2>().norm();
@@ -152,13 +152,13 @@ void AddStandCommand(CLI::App& app, const GlobalOptions& global, int& exit_code)
       }
       for (const auto& v : variants) {
         const StandRow r = RunOne(model, v, *o);
-        all_survived &= r.end.status == sim::EpisodeStatus::kSurvived;
+        all_survived &= r.end.status == core::EpisodeStatus::kSurvived;
         using reports::Fmt;
         std::vector<std::string> cells = {
             r.robot,
             r.variant,
             o->terrain,
-            sim::ToString(r.end.status),
+            core::ToString(r.end.status),
             Fmt("%.4f", r.height_m),
             Fmt("%.4f", r.expected_m),
             Fmt("%.4f", r.drift_m),

@@ -44,8 +44,7 @@ bool FiniteActions(const std::vector<sim::JointCommand>& cmd, const sim::RobotMo
 }  // namespace
 
 EpisodeOutcome RunEpisode(const sim::RobotModel& model, const Policy& policy,
-                          const EpisodeSpec& spec, uint64_t seed, const std::atomic<bool>* cancel,
-                          const StepObserver& observer) {
+                          const EpisodeSpec& spec, uint64_t seed, const EpisodeOptions& options) {
   if (!(spec.duration_s > 0))
     throw std::invalid_argument("duration_s must be > 0, got " + std::to_string(spec.duration_s));
   sim::Simulation sim(model, spec.sim, seed);
@@ -61,14 +60,14 @@ EpisodeOutcome RunEpisode(const sim::RobotModel& model, const Policy& policy,
   traj.waist_joint = model.JointIndex("waist");
   for (const auto& f : model.spec.feet) traj.foot_names.push_back(f.link.substr(0, 2));
   const long steps = std::lround(spec.duration_s / sim.control_dt_s());
-  traj.samples.reserve(steps + 1);
+  if (options.record) traj.samples.reserve(steps + 1);
 
   CommandSample command = commands.At(0.0, sim.state());
-  traj.samples.push_back(Sample(sim.state(), command));
-  if (observer) observer(sim);
+  if (options.record) traj.samples.push_back(Sample(sim.state(), command));
+  if (options.observer) options.observer->OnReset(sim, *state);
   std::vector<sim::JointCommand> action(model.num_dofs());
   for (long k = 0; k < steps; ++k) {
-    if (cancel && cancel->load(std::memory_order_relaxed)) {
+    if (options.cancel && options.cancel->load(std::memory_order_relaxed)) {
       out.cancelled = true;
       break;
     }
@@ -79,25 +78,25 @@ EpisodeOutcome RunEpisode(const sim::RobotModel& model, const Policy& policy,
                                std::to_string(model.num_dofs()));
     std::string why;
     if (!FiniteActions(action, model, k, &why)) {
-      out.status = sim::EpisodeStatus::kDiverged;
+      out.status = core::EpisodeStatus::kDiverged;
       out.reason = why;
       break;
     }
     const sim::Termination t = sim.ControlStep(action);
+    if (options.observer) options.observer->OnStep({sim, *state, action, command, t});
     command = commands.At(sim.state().t_s, sim.state());
-    traj.samples.push_back(Sample(sim.state(), command));
-    if (observer) observer(sim);
+    if (options.record) traj.samples.push_back(Sample(sim.state(), command));
     if (t.done()) {
       out.status = t.status;
       out.reason = t.reason;
       break;
     }
   }
-  if (out.status == sim::EpisodeStatus::kRunning) out.status = sim::EpisodeStatus::kSurvived;
-  traj.status = sim::ToString(out.status);
+  if (out.status == core::EpisodeStatus::kRunning) out.status = core::EpisodeStatus::kSurvived;
+  traj.status = out.status;
   traj.reason = out.reason;
-  traj.end_time_s = traj.samples.back().t_s;
-  if (!out.cancelled) out.metrics = metrics::ComputeMetrics(traj, spec.metrics);
+  traj.end_time_s = sim.state().t_s;
+  if (!out.cancelled && options.record) out.metrics = metrics::ComputeMetrics(traj, spec.metrics);
   return out;
 }
 

@@ -33,55 +33,63 @@ std::set<std::string> FirstJobsPerGroup(const std::vector<EpisodeJob>& jobs, int
   for (const auto& j : jobs) {
     const std::string group =
         j.scenario + '\x1f' + j.robot + '\x1f' + j.variant + '\x1f' + j.gait + '\x1f' + j.condition;
-    if (seen[group]++ < per_group) keep.insert(j.hash);
+    if (seen[group]++ < per_group) keep.insert(j.job_hash);
   }
   return keep;
+}
+
+const sim::RobotModel& RunResources::Model(const std::filesystem::path& robots_dir,
+                                           const std::string& robot) {
+  auto& model = models[robot];
+  if (!model) {
+    model = std::make_shared<const sim::RobotModel>(sim::LoadRobotModel(robots_dir, robot));
+    model_hashes[robot] = ModelHash(*model);
+  }
+  return *model;
+}
+
+void RunResources::Load(const EpisodeJob& job, const std::filesystem::path& robots_dir) {
+  const sim::RobotModel& model = Model(robots_dir, job.robot);
+  auto& policy = policies[{job.robot, job.policy_json}];
+  if (!policy) policy = episode::MakePolicy(job.spec.policy, model);
 }
 
 RunResources LoadResources(const std::vector<EpisodeJob>& jobs,
                            const std::filesystem::path& robots_dir) {
   RunResources r;
-  for (const auto& job : jobs) {
-    auto& model = r.models[job.robot];
-    if (!model)
-      model = std::make_shared<const sim::RobotModel>(sim::LoadRobotModel(robots_dir, job.robot));
-    auto& policy = r.policies[{job.robot, job.policy_json}];
-    if (!policy) policy = episode::MakePolicy(job.spec.policy, *model);
-  }
+  for (const auto& job : jobs) r.Load(job, robots_dir);
   return r;
+}
+
+JobResources ResourcesFor(const EpisodeJob& job, const RunResources& resources) {
+  const auto m = resources.models.find(job.robot);
+  const auto p = resources.policies.find({job.robot, job.policy_json});
+  if (m == resources.models.end() || p == resources.policies.end())
+    throw std::out_of_range("no loaded model or policy for robot " + job.robot + " (job " +
+                            job.job_hash + ")");
+  return {m->second, p->second};
 }
 
 metrics::EpisodeRecord RunJob(const EpisodeJob& job, const RunResources& resources,
                               const std::atomic<bool>* cancel, bool* cancelled,
                               metrics::Trajectory* trajectory) {
   metrics::EpisodeRecord rec;
-  rec.job_hash = job.hash;
-  rec.scenario = job.scenario;
-  rec.robot = job.robot;
-  rec.variant = job.variant;
-  rec.gait = job.gait;
-  rec.policy = job.policy;
-  rec.condition = job.condition;
-  rec.condition_label = job.condition_label;
-  rec.repeat = job.repeat;
-  rec.episode = job.episode;
-  rec.seed = job.seed;
+  static_cast<metrics::EpisodeKey&>(rec) = job;
   *cancelled = false;
   const auto t0 = std::chrono::steady_clock::now();
   // the episode boundary: anything thrown inside becomes an `error` row, never a dead run
   try {
-    const auto& model = *resources.models.at(job.robot);
-    const auto& policy = *resources.policies.at({job.robot, job.policy_json});
+    const JobResources r = ResourcesFor(job, resources);
     const episode::EpisodeOutcome out =
-        episode::RunEpisode(model, policy, job.spec, job.seed, cancel);
+        episode::RunEpisode(*r.model, *r.policy, job.spec, job.seed, {.cancel = cancel});
     *cancelled = out.cancelled;
-    rec.status = sim::ToString(out.status);
+    rec.status = out.status;
     rec.reason = out.reason;
     rec.end_time_s = out.trajectory.end_time_s;
     rec.metrics = out.metrics;
     if (trajectory) *trajectory = out.trajectory;
   } catch (const std::exception& e) {
-    rec.status = sim::ToString(sim::EpisodeStatus::kError);
+    rec.status = core::EpisodeStatus::kError;
     rec.reason = e.what();
   }
   rec.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -96,7 +104,7 @@ RunSummary RunJobs(const std::vector<EpisodeJob>& jobs, const RunResources& reso
   const std::set<std::string> done = store.FinishedHashes();
   std::vector<const EpisodeJob*> todo;
   for (const auto& j : jobs) {
-    if (done.count(j.hash))
+    if (done.count(j.job_hash))
       ++summary.skipped;
     else
       todo.push_back(&j);
@@ -116,7 +124,7 @@ RunSummary RunJobs(const std::vector<EpisodeJob>& jobs, const RunResources& reso
     workers.emplace_back([&] {
       for (size_t i; !stop.load() && !cancelled() && (i = next.fetch_add(1)) < todo.size();) {
         bool dropped = false;
-        const bool keep = options.keep_trajectories.count(todo[i]->hash) > 0;
+        const bool keep = options.keep_trajectories.count(todo[i]->job_hash) > 0;
         metrics::Trajectory traj;
         metrics::EpisodeRecord rec =
             RunJob(*todo[i], resources, &stop, &dropped, keep ? &traj : nullptr);
@@ -160,7 +168,8 @@ RunSummary RunJobs(const std::vector<EpisodeJob>& jobs, const RunResources& reso
         stop = true;
       }
       summary.finished += batch.size();
-      for (const auto& r : batch) summary.not_survived += r.status != "survived";
+      for (const auto& r : batch)
+        summary.not_survived += r.status != core::EpisodeStatus::kSurvived;
     }
     if (cancelled()) stop = true;
     if (progress) progress->Update(summary.finished, summary.not_survived);

@@ -22,12 +22,28 @@ namespace solobench::run {
 // Models and policies shared (const) by all workers.
 struct RunResources {
   std::map<std::string, std::shared_ptr<const sim::RobotModel>> models;  // by robot name
+  std::map<std::string, std::string> model_hashes;  // by robot name: ModelHash of its model
   // by (robot, policy_json): a Policy is const and keeps per-episode state elsewhere
   std::map<std::pair<std::string, std::string>, std::shared_ptr<const episode::Policy>> policies;
+
+  // The model of `robot`, loaded from `robots_dir` (and hashed) on first use; throws what
+  // sim::LoadRobotModel throws.
+  const sim::RobotModel& Model(const std::filesystem::path& robots_dir, const std::string& robot);
+  // Loads the job's model and policy unless they are loaded; throws on a bad model or policy.
+  void Load(const EpisodeJob& job, const std::filesystem::path& robots_dir);
 };
 
+// The model and policy of one job; throws std::out_of_range naming the robot and job when
+// `resources` lacks them.
+struct JobResources {
+  std::shared_ptr<const sim::RobotModel> model;
+  std::shared_ptr<const episode::Policy> policy;
+};
+JobResources ResourcesFor(const EpisodeJob& job, const RunResources& resources);
+
 // Loads every model and policy the jobs name. Throws on a bad model or policy, before any
-// episode runs (a bad file should fail in the first second, not at episode 1000).
+// episode runs (a bad file should fail in the first second, not at episode 1000). Commands
+// that start from scenario files get these from their Plan (plan.h).
 RunResources LoadResources(const std::vector<EpisodeJob>& jobs,
                            const std::filesystem::path& robots_dir);
 

@@ -5,27 +5,22 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "harness/core/hash.h"
 #include "harness/scenario/scenario_json.h"
 
 namespace solobench::run {
 
-namespace {
-
-// The policy as the job hash sees it: its file by content, not by path, so the same policy
-// checked out in another folder or on another machine names the same jobs.
 std::string PolicyIdentity(episode::PolicySpec policy) {
   if (!policy.file.empty()) {
     std::ifstream in(policy.file, std::ios::binary);
     if (in) {
       std::ostringstream bytes;
       bytes << in.rdbuf();
-      policy.file = "content:" + HashHex(bytes.str());
+      policy.file = "content:" + core::HashHex(bytes.str());
     }
   }
   return scenario::ToJson(policy).dump();
 }
-
-}  // namespace
 
 std::string ScenarioHash(const scenario::ScenarioSpec& spec) {
   scenario::ScenarioSpec deciding = spec;
@@ -41,7 +36,11 @@ std::string ScenarioHash(const scenario::ScenarioSpec& spec) {
   deciding.gaits.clear();
   deciding.policy = episode::PolicySpec{};
   deciding.policies.clear();
-  return HashHex(scenario::ToJson(deciding).dump());
+  nlohmann::ordered_json text = scenario::ToJson(deciding);
+  // Output keys added since results version 1 decide no episode and were not in its hashes;
+  // leaving them out keeps stored results findable.
+  for (const char* key : {"summary_metrics", "paper_table"}) text["outputs"].erase(key);
+  return core::HashHex(text.dump());
 }
 
 void ParseShard(const std::string& text, ExpandOptions* options) {
@@ -62,8 +61,8 @@ void ParseShard(const std::string& text, ExpandOptions* options) {
 
 std::vector<EpisodeJob> ExpandJobs(const scenario::LoadedScenario& loaded,
                                    const std::vector<scenario::Condition>& conditions,
-                                   size_t first_index, const ExpandOptions& options) {
-  std::map<std::string, std::string> model_hashes;
+                                   size_t first_index, const ExpandOptions& options,
+                                   RunResources& resources) {
   std::vector<EpisodeJob> jobs;
   size_t index = first_index;
   for (const scenario::Condition& c : conditions) {
@@ -71,9 +70,8 @@ std::vector<EpisodeJob> ExpandJobs(const scenario::LoadedScenario& loaded,
     const std::string scenario_hash = ScenarioHash(spec);
     const int episodes = options.episodes_override > 0 ? options.episodes_override : spec.episodes;
     for (const scenario::RobotEntry& entry : spec.robots) {
-      std::string& model_hash = model_hashes[entry.robot];
-      if (model_hash.empty())
-        model_hash = ModelHash(sim::LoadRobotModel(loaded.robots_dir, entry.robot));
+      resources.Model(loaded.robots_dir, entry.robot);
+      const std::string& model_hash = resources.model_hashes.at(entry.robot);
       for (const std::string& variant : entry.variants) {
         const sim::SimulationSpec sim = scenario::SimulationSpecFor(spec, variant);
         for (const std::string& gait : spec.gaits) {

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "harness/run/executor.h"
 #include "harness/run/job.h"
 #include "harness/scenario/sweep.h"
 
@@ -22,9 +23,17 @@ struct ExpandOptions {
 // list or gaits, which each job names itself; policies by file content, not path), so asking
 // for more episodes or adding a robot later keeps the hashes of the jobs already run and
 // --resume adds only the new ones.
+// Each robot's model is taken from `resources` (loaded there on first use), so a plan parses
+// every URDF once.
 std::vector<EpisodeJob> ExpandJobs(const scenario::LoadedScenario& loaded,
                                    const std::vector<scenario::Condition>& conditions,
-                                   size_t first_index, const ExpandOptions& options);
+                                   size_t first_index, const ExpandOptions& options,
+                                   RunResources& resources);
+
+// The policy as the job hash sees it (EpisodeJob::policy_json): the spec as canonical JSON with
+// its file by content, not by path, so the same policy checked out in another folder or on
+// another machine names the same jobs. The file must be a regular file (a Plan checks).
+std::string PolicyIdentity(episode::PolicySpec policy);
 
 // The hash of a condition's spec as ExpandJobs uses it.
 std::string ScenarioHash(const scenario::ScenarioSpec& spec);

@@ -4,17 +4,12 @@
 #include <fstream>
 #include <sstream>
 
-#include "harness/sim/rng.h"
+#include "harness/core/hash.h"
+#include "harness/core/rng.h"
 
 namespace solobench::run {
 
 namespace {
-
-uint64_t Fnv1a(const std::string& s, uint64_t basis) {
-  uint64_t h = basis;
-  for (unsigned char c : s) h = (h ^ c) * 1099511628211ULL;
-  return h;
-}
 
 std::string ReadFile(const std::filesystem::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -29,18 +24,8 @@ constexpr const char* kResultsVersion = "solobench-results-1";
 
 }  // namespace
 
-std::string HashHex(const std::string& bytes) {
-  const uint64_t a = Fnv1a(bytes, 14695981039346656037ULL);
-  uint64_t mix = Fnv1a(bytes, 0x84222325cbf29ce4ULL) ^ bytes.size();
-  const uint64_t b = sim::SplitMix64(mix);
-  char hex[33];
-  std::snprintf(hex, sizeof hex, "%016llx%016llx", static_cast<unsigned long long>(a),
-                static_cast<unsigned long long>(b));
-  return hex;
-}
-
 uint64_t EpisodeSeed(uint64_t scenario_seed, int repeat, int episode) {
-  return sim::DeriveSeed(
+  return core::DeriveSeed(
              {scenario_seed, static_cast<uint64_t>(repeat), static_cast<uint64_t>(episode)}) >>
          1;
 }
@@ -54,11 +39,12 @@ void FinalizeJob(EpisodeJob& job) {
   }
   key += '\x1f' + std::to_string(job.repeat) + '\x1f' + std::to_string(job.episode) + '\x1f' +
          std::to_string(job.seed);
-  job.hash = HashHex(key);
+  job.job_hash = core::HashHex(key);
 }
 
 std::string ModelHash(const sim::RobotModel& model) {
-  return HashHex(ReadFile(model.spec.dir / "robot.json") + '\x1f' + ReadFile(model.spec.urdf));
+  return core::HashHex(ReadFile(model.spec.dir / "robot.json") + '\x1f' +
+                       ReadFile(model.spec.urdf));
 }
 
 }  // namespace solobench::run

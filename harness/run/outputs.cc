@@ -1,12 +1,15 @@
 #include "harness/run/outputs.h"
 
+#include <algorithm>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <sstream>
 #include <stdexcept>
 
 #include "metrics/metric.h"
 #include "reports/csv_reporter.h"
+#include "reports/html_report.h"
 #include "reports/json_reporter.h"
 #include "reports/junit_reporter.h"
 #include "reports/latex_reporter.h"
@@ -37,16 +40,27 @@ std::vector<metrics::MetricInfo> AllInfos() {
   return out;
 }
 
-// The paper's Tables II and III from the records of the paper's scenarios, with the published
-// numbers beside ours; false when the records hold none of them.
+// The paper's Tables II and III from the records of the scenarios that declare them
+// (outputs.paper_table), with the published numbers beside ours; false when none does.
 bool WritePaperTables(const std::vector<metrics::EpisodeRecord>& records,
                       const reports::RunContext& context, std::ostream& out) {
+  std::map<std::string, const reports::ScenarioInfo*> declared;
+  reports::TableIILayout layout;
+  layout.with_published = true;
+  for (const auto& s : context.scenarios) {
+    declared[s.name] = &s;
+    if (s.paper_table == "II" && std::find(layout.terrain_order.begin(), layout.terrain_order.end(),
+                                           s.paper_terrain) == layout.terrain_order.end()) {
+      layout.terrain_names[s.name] = s.paper_terrain;
+      layout.terrain_order.push_back(s.paper_terrain);
+    }
+  }
   std::vector<metrics::EpisodeRecord> terrain, pushes;
   for (const auto& r : records) {
-    if ((r.scenario == "paper_survival_uneven" || r.scenario == "paper_survival_steps") &&
-        r.variant == "default")
-      terrain.push_back(r);
-    if (r.scenario == "paper_pushes") pushes.push_back(r);
+    const auto it = declared.find(r.scenario);
+    if (it == declared.end()) continue;
+    if (it->second->paper_table == "II" && r.variant == "default") terrain.push_back(r);
+    if (it->second->paper_table == "III") pushes.push_back(r);
   }
   if (terrain.empty() && pushes.empty()) return false;
   reports::LatexReporter tex(out, /*metrics=*/false);
@@ -54,19 +68,14 @@ bool WritePaperTables(const std::vector<metrics::EpisodeRecord>& records,
   if (!terrain.empty()) {
     reports::AggregateOptions by;
     by.group_by = {"scenario", "gait", "robot"};  // step heights pooled, as the paper's row
-    reports::TableIILayout layout;
-    layout.terrain_names = {{"paper_survival_uneven", "uneven ground"},
-                            {"paper_survival_steps", "irregular steps"}};
-    layout.terrain_order = {"uneven ground", "irregular steps"};
-    layout.with_published = true;
     tex.AddTableII(reports::GroupBy(terrain, by), layout);
   }
   if (!pushes.empty()) {
     reports::AggregateOptions by;
     by.group_by = {"robot", "variant", "condition_label"};
-    reports::TableIIILayout layout;
-    layout.with_published = true;
-    tex.AddTableIII(reports::GroupBy(pushes, by), layout);
+    reports::TableIIILayout table_iii;
+    table_iii.with_published = true;
+    tex.AddTableIII(reports::GroupBy(pushes, by), table_iii);
   }
   tex.End();
   return true;
@@ -80,24 +89,26 @@ std::ofstream Open(const std::filesystem::path& p) {
 
 }  // namespace
 
-const std::vector<std::string>& OutputFormatNames() {
-  static const std::vector<std::string> names = {"md", "csv", "json", "tex", "latex", "junit"};
-  return names;
-}
-
-std::vector<std::string> ParseFormats(const std::string& comma_separated) {
-  std::vector<std::string> out;
-  std::stringstream in(comma_separated);
-  for (std::string f; std::getline(in, f, ',');) {
-    if (f.empty()) continue;
-    bool known = false;
-    for (const auto& n : OutputFormatNames()) known |= n == f;
-    if (!known)
-      throw std::invalid_argument("unknown format \"" + f +
-                                  "\" (allowed: md, csv, json, tex, junit)");
-    out.push_back(f == "latex" ? "tex" : f);
+std::vector<std::pair<std::string, std::filesystem::path>> LearningCurves(
+    const std::vector<metrics::EpisodeRecord>& records, const std::filesystem::path& robots_dir) {
+  std::vector<std::pair<std::string, std::filesystem::path>> out;
+  for (const auto& r : records) {
+    const auto file = robots_dir / r.robot / "policies" / r.gait / "learning_curve.csv";
+    const std::string label = r.robot + " " + r.gait;
+    bool seen = false;
+    for (const auto& [l, f] : out) seen |= l == label;
+    if (!seen && !r.gait.empty() && std::filesystem::exists(file)) out.emplace_back(label, file);
   }
   return out;
+}
+
+std::vector<std::string> SummaryMetrics(const reports::RunContext& context) {
+  std::vector<std::string> names;
+  for (const auto& s : context.scenarios)
+    for (const auto& m : s.summary_metrics)
+      if (std::find(names.begin(), names.end(), m) == names.end()) names.push_back(m);
+  if (names.empty()) names = {"forward_speed_error_m_s", "yaw_rate_error_rad_s"};
+  return names;
 }
 
 std::vector<std::filesystem::path> WriteOutputs(const std::vector<metrics::EpisodeRecord>& records,
@@ -117,9 +128,7 @@ std::vector<std::filesystem::path> WriteOutputs(const std::vector<metrics::Episo
 
   std::vector<std::filesystem::path> written;
   auto want = [&](const std::string& f) {
-    for (const auto& g : request.formats)
-      if (g == f || (f == "tex" && g == "latex")) return true;
-    return false;
+    return std::find(request.formats.begin(), request.formats.end(), f) != request.formats.end();
   };
   // one file through one reporter: Begin, the body's tables, End
   auto emit = [&](const char* name, auto make, auto body) {
@@ -153,8 +162,16 @@ std::vector<std::filesystem::path> WriteOutputs(const std::vector<metrics::Episo
     emit(
         "report.tex", [](std::ostream& o) { return reports::LatexReporter(o); },
         [&](reports::Reporter& r) { r.Add(table_rows); });
-  if (want("html"))  // the scenario format already names it; the HTML report comes later
-    std::cerr << "solobench: the html report is not available in this version; skipped\n";
+  if (want("html")) {
+    reports::HtmlReportRequest html;
+    html.results_dir = request.dir;
+    if (!request.group_by.empty()) html.groupings = {request.group_by};
+    html.run_provenance = request.run_provenance;
+    html.plot_request.trajectories_dir = request.dir / "trajectories";
+    if (!request.robots_dir.empty())
+      html.plot_request.learning_curves = LearningCurves(records, request.robots_dir);
+    written.push_back(reports::WriteHtmlReport(records, context, html, request.dir / "html").index);
+  }
   if (want("junit"))
     emit(
         "junit.xml", [](std::ostream& o) { return reports::JUnitReporter(o); },
@@ -176,12 +193,15 @@ std::vector<std::filesystem::path> WriteOutputs(const std::vector<metrics::Episo
     for (const auto& r : records) out << reports::ToJson(r).dump() << "\n";
     written.push_back(p);
   }
-  // the console gets the tables only: provenance is in the files
+  // the console gets a narrow table: provenance and every other metric are in the files
+  reports::AggregateOptions summary = table;
+  summary.metrics = Infos(SummaryMetrics(context));
   reports::MarkdownOptions brief;
   brief.provenance = false;
+  brief.brief = true;
   reports::MarkdownReporter md(console, brief);
   md.Begin(context);
-  md.Add(table_rows);
+  md.Add(reports::GroupBy(records, summary));
   md.End();
   return written;
 }

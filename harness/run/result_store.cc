@@ -2,19 +2,52 @@
 
 #include <sqlite3.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 
 #include "metrics/metric.h"
+#include "metrics/row_schema.h"
 
 namespace solobench::run {
 
 namespace {
 
-constexpr const char* kEpisodeColumns =
-    "job_hash, run_id, job_index, scenario, robot, variant, gait, policy, condition, "
-    "condition_label, repeat, episode, seed, status, reason, end_time_s, wall_s";
+// The store's own columns, after the primary key: which run wrote the row, and the job's position
+// in its list (the order reports list rows in).
+constexpr const char* kStoreColumns[] = {"run_id", "job_index"};
+
+const char* SqlType(const std::string&) { return "TEXT"; }
+const char* SqlType(core::EpisodeStatus) { return "TEXT"; }
+const char* SqlType(int) { return "INTEGER"; }
+const char* SqlType(uint64_t) { return "INTEGER"; }
+const char* SqlType(double) { return "REAL"; }
+
+// "job_hash TEXT PRIMARY KEY, run_id INTEGER, job_index INTEGER, scenario TEXT, ...": the key
+// fields of metrics/row_schema.h in order, the store's columns after the primary key.
+std::string EpisodeTableColumns() {
+  std::string sql;
+  metrics::EpisodeRecord none;
+  metrics::VisitRowFields(none, [&](const char* name, const auto& field) {
+    const bool key = sql.empty();
+    sql += std::string(key ? "" : ", ") + name + " " + SqlType(field);
+    if (!key) return;
+    sql += " PRIMARY KEY";
+    for (const char* c : kStoreColumns) sql += std::string(", ") + c + " INTEGER";
+  });
+  return sql;
+}
+
+// The key field names in table order, each quoted, comma-separated.
+std::string KeyColumnList() {
+  std::string list;
+  metrics::EpisodeRecord none;
+  metrics::VisitRowFields(none, [&](const char* name, const auto&) {
+    list += std::string(list.empty() ? "\"" : ", \"") + name + "\"";
+  });
+  return list;
+}
 
 // A prepared statement that finalizes itself.
 class Statement {
@@ -34,6 +67,54 @@ std::string Text(sqlite3_stmt* s, int col) {
   const auto* t = sqlite3_column_text(s, col);
   return t ? reinterpret_cast<const char*>(t) : "";
 }
+
+constexpr double kNoValue = std::numeric_limits<double>::quiet_NaN();
+
+// Binds a row's fields to consecutive parameters from `next` (a row_schema.h visitor).
+struct Binder {
+  sqlite3_stmt* st;
+  int& next;
+  void operator()(const char*, const std::string& v) {
+    sqlite3_bind_text(st, next++, v.c_str(), -1, SQLITE_TRANSIENT);
+  }
+  void operator()(const char*, core::EpisodeStatus v) {
+    sqlite3_bind_text(st, next++, core::ToString(v), -1, SQLITE_STATIC);
+  }
+  void operator()(const char*, int v) { sqlite3_bind_int(st, next++, v); }
+  void operator()(const char*, uint64_t v) {
+    sqlite3_bind_int64(st, next++, static_cast<int64_t>(v));
+  }
+  void operator()(const char*, double v) {  // NaN is stored as NULL, SQLite's "no value"
+    if (std::isnan(v))
+      sqlite3_bind_null(st, next++);
+    else
+      sqlite3_bind_double(st, next++, v);
+  }
+};
+
+// Reads a row's fields from consecutive result columns (a row_schema.h visitor).
+struct Reader {
+  sqlite3_stmt* st;
+  int col;
+  const std::filesystem::path& path;
+  void operator()(const char*, std::string& v) { v = Text(st, col++); }
+  void operator()(const char*, core::EpisodeStatus& v) {
+    const std::string name = Text(st, col++);
+    const auto status = core::ParseStatus(name);
+    if (!status || *status == core::EpisodeStatus::kRunning)
+      throw std::runtime_error(path.string() + ": an episode row has status \"" + name +
+                               "\", expected survived, fell, diverged or error");
+    v = *status;
+  }
+  void operator()(const char*, int& v) { v = sqlite3_column_int(st, col++); }
+  void operator()(const char*, uint64_t& v) {
+    v = static_cast<uint64_t>(sqlite3_column_int64(st, col++));
+  }
+  void operator()(const char*, double& v) {
+    v = sqlite3_column_type(st, col) == SQLITE_NULL ? kNoValue : sqlite3_column_double(st, col);
+    ++col;
+  }
+};
 
 }  // namespace
 
@@ -58,11 +139,7 @@ ResultStore::ResultStore(const std::filesystem::path& path, Mode mode) : path_(p
       Exec(
           "CREATE TABLE IF NOT EXISTS runs (run_id INTEGER PRIMARY KEY, started_utc TEXT, "
           "finished_utc TEXT, command TEXT, provenance TEXT, jobs INTEGER, status TEXT)");
-      Exec(
-          "CREATE TABLE IF NOT EXISTS episodes (job_hash TEXT PRIMARY KEY, run_id INTEGER, "
-          "job_index INTEGER, scenario TEXT, robot TEXT, variant TEXT, gait TEXT, policy TEXT, "
-          "condition TEXT, condition_label TEXT, repeat INTEGER, episode INTEGER, "
-          "seed INTEGER, status TEXT, reason TEXT, end_time_s REAL, wall_s REAL)");
+      Exec("CREATE TABLE IF NOT EXISTS episodes (" + EpisodeTableColumns() + ")");
       // one column per metric; a newer catalogue adds its columns to an older file
       const std::set<std::string> have = Columns();
       for (const auto& m : metrics::MetricCatalog())
@@ -125,11 +202,12 @@ void ResultStore::EndRun(int64_t run_id, const std::string& status) {
 
 void ResultStore::Insert(int64_t run_id, const std::vector<metrics::EpisodeRecord>& records,
                          const std::vector<size_t>& job_indices) {
-  std::string sql = std::string("INSERT INTO episodes (") + kEpisodeColumns;
-  for (const auto& m : metric_columns_) sql += ", \"" + m + "\"";
-  sql += ") VALUES (?";
-  for (size_t i = 1; i < 17 + metric_columns_.size(); ++i) sql += ", ?";
-  sql += ")";
+  std::string columns = KeyColumnList(), values;
+  for (const char* c : kStoreColumns) columns += std::string(", ") + c;
+  for (const auto& m : metric_columns_) columns += ", \"" + m + "\"";
+  for (size_t i = 0, n = std::count(columns.begin(), columns.end(), ',') + 1; i < n; ++i)
+    values += i ? ", ?" : "?";
+  const std::string sql = "INSERT INTO episodes (" + columns + ") VALUES (" + values + ")";
   Exec("BEGIN");
   try {
     Statement s(db_, sql, path_);
@@ -138,31 +216,13 @@ void ResultStore::Insert(int64_t run_id, const std::vector<metrics::EpisodeRecor
       sqlite3_stmt* st = s.get();
       sqlite3_reset(st);
       int c = 1;
-      auto text = [&](const std::string& v) {
-        sqlite3_bind_text(st, c++, v.c_str(), -1, SQLITE_TRANSIENT);
-      };
-      auto real = [&](double v) {
-        if (std::isnan(v))
-          sqlite3_bind_null(st, c++);
-        else
-          sqlite3_bind_double(st, c++, v);
-      };
-      text(e.job_hash);
+      Binder bind{st, c};
+      metrics::VisitRowFields(e, bind);
       sqlite3_bind_int64(st, c++, run_id);
       sqlite3_bind_int64(st, c++, static_cast<int64_t>(job_indices.at(r)));
-      for (const std::string* v : {&e.scenario, &e.robot, &e.variant, &e.gait, &e.policy,
-                                   &e.condition, &e.condition_label})
-        text(*v);
-      sqlite3_bind_int(st, c++, e.repeat);
-      sqlite3_bind_int(st, c++, e.episode);
-      sqlite3_bind_int64(st, c++, static_cast<int64_t>(e.seed));
-      text(e.status);
-      text(e.reason);
-      real(e.end_time_s);
-      real(e.wall_s);
       for (const auto& m : metric_columns_) {
         const auto it = e.metrics.find(m);
-        real(it == e.metrics.end() ? std::numeric_limits<double>::quiet_NaN() : it->second);
+        bind(m.c_str(), it == e.metrics.end() ? kNoValue : it->second);
       }
       if (sqlite3_step(st) != SQLITE_DONE)
         throw std::runtime_error(path_.string() + ": cannot store episode " + e.job_hash + ": " +
@@ -183,35 +243,16 @@ std::set<std::string> ResultStore::FinishedHashes() const {
 }
 
 std::vector<metrics::EpisodeRecord> ResultStore::Records() const {
-  std::string sql = std::string("SELECT ") + kEpisodeColumns;
+  std::string sql = "SELECT " + KeyColumnList();
   for (const auto& m : metric_columns_) sql += ", \"" + m + "\"";
   sql += " FROM episodes ORDER BY job_index, job_hash";
   Statement s(db_, sql, path_);
   std::vector<metrics::EpisodeRecord> out;
   while (sqlite3_step(s.get()) == SQLITE_ROW) {
-    sqlite3_stmt* st = s.get();
     metrics::EpisodeRecord e;
-    auto real = [&](int col) {
-      return sqlite3_column_type(st, col) == SQLITE_NULL ? std::numeric_limits<double>::quiet_NaN()
-                                                         : sqlite3_column_double(st, col);
-    };
-    e.job_hash = Text(st, 0);
-    e.scenario = Text(st, 3);
-    e.robot = Text(st, 4);
-    e.variant = Text(st, 5);
-    e.gait = Text(st, 6);
-    e.policy = Text(st, 7);
-    e.condition = Text(st, 8);
-    e.condition_label = Text(st, 9);
-    e.repeat = sqlite3_column_int(st, 10);
-    e.episode = sqlite3_column_int(st, 11);
-    e.seed = static_cast<uint64_t>(sqlite3_column_int64(st, 12));
-    e.status = Text(st, 13);
-    e.reason = Text(st, 14);
-    e.end_time_s = real(15);
-    e.wall_s = real(16);
-    for (size_t m = 0; m < metric_columns_.size(); ++m)
-      e.metrics[metric_columns_[m]] = real(17 + static_cast<int>(m));
+    Reader read{s.get(), 0, path_};
+    metrics::VisitRowFields(e, read);
+    for (const auto& m : metric_columns_) read(m.c_str(), e.metrics[m]);
     out.push_back(std::move(e));
   }
   return out;

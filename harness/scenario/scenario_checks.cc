@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "harness/scenario/scenario_json.h"
+#include "metrics/metric.h"
 #include "robots/robot_spec.h"
 
 namespace solobench::scenario {
@@ -80,6 +81,7 @@ class Checker {
     Bounds(doc_, "");
     Policies();
     RandomParams();
+    SummaryMetrics();
   }
 
  private:
@@ -93,6 +95,21 @@ class Checker {
     return std::any_of(schema_issues_.begin(), schema_issues_.end(), [&](const Issue& i) {
       return i.pointer == ptr || i.pointer.rfind(ptr + "/", 0) == 0;
     });
+  }
+
+  // The run's printed table names catalogue metrics; a misspelt one would vanish silently.
+  void SummaryMetrics() {
+    const Json* names = Member(Member(&doc_, "outputs"), "summary_metrics");
+    if (names == nullptr || !names->is_array()) return;
+    for (size_t i = 0; i < names->size(); ++i) {
+      const Json& n = (*names)[i];
+      const std::string at = Index("/outputs/summary_metrics", i);
+      if (!n.is_string() || Bad(at) || metrics::FindMetric(n.get<std::string>()) != nullptr)
+        continue;
+      Names known;
+      for (const auto& m : metrics::MetricCatalog()) known.push_back(m.name);
+      Add(at, "a metric of the catalogue: " + Quoted(known), n.dump());
+    }
   }
 
   void Robots() {

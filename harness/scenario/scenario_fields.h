@@ -154,9 +154,17 @@ void Visit(metrics::MetricOptions& s, V& v) {
 }
 
 template <class V>
+void Visit(PaperTable& s, V& v) {
+  v("table", s.table);
+  v("terrain", s.terrain);
+}
+
+template <class V>
 void Visit(OutputSpec& s, V& v) {
   v("formats", s.formats);
   v("group_by", s.group_by);
+  v("summary_metrics", s.summary_metrics);
+  v("paper_table", s.paper_table);
 }
 
 template <class V>

@@ -36,7 +36,6 @@ const Names& NamesOf(sim::TerrainKind) { return sim::TerrainKindNames(); }
 const Names& NamesOf(sim::PushKind) { return sim::PushKindNames(); }
 const Names& NamesOf(episode::CommandKind) { return episode::CommandKindNames(); }
 const Names& NamesOf(RandomizationPreset) { return RandomizationPresetNames(); }
-const Names& NamesOf(OutputFormat) { return OutputFormatNames(); }
 const Names& NamesOf(GroupKey) { return GroupKeyNames(); }
 
 std::string Quoted(const Names& names) {
@@ -256,11 +255,6 @@ void Read(const Json& j, const std::string& p, T& out) {
 
 const Names& RandomizationPresetNames() {
   static const Names names = {"none", "paper_table_i"};
-  return names;
-}
-
-const Names& OutputFormatNames() {
-  static const Names names = {"md", "csv", "json", "latex", "html", "junit"};
   return names;
 }
 

@@ -337,17 +337,32 @@ sim::SimulationSpec SimulationSpecFor(const ScenarioSpec& spec, const std::strin
   return sim;
 }
 
+namespace {
+
+// The `policies` entry for `robot` and `gait`: the first that matches; -1 for `policy`.
+int PolicyEntry(const ScenarioSpec& spec, const std::string& robot, const std::string& gait) {
+  for (size_t i = 0; i < spec.policies.size(); ++i) {
+    const auto& o = spec.policies[i];
+    if ((o.robot.empty() || o.robot == robot) && (o.gait.empty() || o.gait == gait))
+      return static_cast<int>(i);
+  }
+  return -1;
+}
+
+}  // namespace
+
 episode::PolicySpec PolicyFor(const ScenarioSpec& spec, const std::string& robot,
                               const std::string& gait) {
-  episode::PolicySpec policy = spec.policy;
-  for (const auto& o : spec.policies) {
-    if ((o.robot.empty() || o.robot == robot) && (o.gait.empty() || o.gait == gait)) {
-      policy = o.policy;
-      break;
-    }
-  }
+  const int entry = PolicyEntry(spec, robot, gait);
+  episode::PolicySpec policy = entry < 0 ? spec.policy : spec.policies[entry].policy;
   policy.file = Replace(Replace(policy.file, "{robot}", robot), "{gait}", gait);
   return policy;
+}
+
+std::string PolicyPointer(const ScenarioSpec& spec, const std::string& robot,
+                          const std::string& gait) {
+  const int entry = PolicyEntry(spec, robot, gait);
+  return entry < 0 ? "/policy" : "/policies/" + std::to_string(entry);
 }
 
 }  // namespace solobench::scenario

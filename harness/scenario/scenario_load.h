@@ -68,4 +68,8 @@ sim::SimulationSpec SimulationSpecFor(const ScenarioSpec& spec, const std::strin
 episode::PolicySpec PolicyFor(const ScenarioSpec& spec, const std::string& robot,
                               const std::string& gait);
 
+// The JSON pointer of the entry PolicyFor takes: "/policies/2", or "/policy".
+std::string PolicyPointer(const ScenarioSpec& spec, const std::string& robot,
+                          const std::string& gait);
+
 }  // namespace solobench::scenario

@@ -50,18 +50,26 @@ struct RandomizationSection {
 // The values a preset stands for (kNone: sim::RandomizationSpec{}).
 sim::RandomizationSpec PresetValues(RandomizationPreset preset);
 
-enum class OutputFormat { kMarkdown, kCsv, kJson, kLatex, kHtml, kJunit };
-const std::vector<std::string>& OutputFormatNames();  // "md", "csv", "json", "latex", ...
-
 // What a results table groups episodes by (the rest is averaged over).
 enum class GroupKey { kRobot, kVariant, kGait, kCondition };
 const std::vector<std::string>& GroupKeyNames();  // "robot", "variant", "gait", "condition"
 
+// Which of the paper's tables a scenario's groups fill (paper_tables.tex, beside the published
+// numbers): "II" (survival by terrain, gait and robot; `terrain` names this file's column) or
+// "III" (survival under pushes); "" for none.
+struct PaperTable {
+  std::string table;
+  std::string terrain;
+};
+
 struct OutputSpec {
-  std::vector<OutputFormat> formats = {OutputFormat::kMarkdown, OutputFormat::kCsv,
-                                       OutputFormat::kJson};
+  // Names as the schema allows (reports/formats.h: md, csv, json, latex, html, junit).
+  std::vector<std::string> formats = {"md", "csv", "json"};
   std::vector<GroupKey> group_by = {GroupKey::kRobot, GroupKey::kVariant, GroupKey::kGait,
                                     GroupKey::kCondition};
+  // The metrics of the table printed after a run, catalogue names; the files hold them all.
+  std::vector<std::string> summary_metrics = {"forward_speed_error_m_s", "yaw_rate_error_rad_s"};
+  PaperTable paper_table;
 };
 
 // One axis of a grid sweep: each value is written at every path (paths move together, so

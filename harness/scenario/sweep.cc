@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "harness/core/rng.h"
 #include "harness/scenario/scenario_checks.h"
 #include "harness/scenario/scenario_json.h"
-#include "harness/sim/rng.h"
 
 namespace solobench::scenario {
 namespace {
@@ -179,7 +179,7 @@ std::vector<SweepPoint> SweepPoints(const std::optional<SweepSpec>& sweep) {
   for (int i = 0; i < random.count; ++i) {
     SweepPoint sample;
     sample.label = "#" + std::to_string(i);
-    sim::Rng rng(sim::DeriveSeed({random.seed, static_cast<uint64_t>(i)}));
+    core::Rng rng(core::DeriveSeed({random.seed, static_cast<uint64_t>(i)}));
     for (const RandomParam& param : random.params) {
       const Json value = param.uniform ? Json(rng.Uniform((*param.uniform)[0], (*param.uniform)[1]))
                                        : (*param.choice)[rng.Below(param.choice->size())];

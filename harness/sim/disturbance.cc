@@ -18,7 +18,8 @@ PushKind ParsePushKind(const std::string& name) {
   throw std::invalid_argument("unknown push kind \"" + name + "\" (allowed: " + allowed + ")");
 }
 
-Pusher::Pusher(const PushSpec& spec, Rng rng) : spec_(spec), rng_(rng), next_s_(spec.start_s) {}
+Pusher::Pusher(const PushSpec& spec, core::Rng rng)
+    : spec_(spec), rng_(rng), next_s_(spec.start_s) {}
 
 void Pusher::BeforeControlStep(World& world, double control_dt_s) {
   const double t = world.time_s();

@@ -38,7 +38,7 @@ struct PushEvent {
 // Fires one PushSpec over an episode. Owns its own RNG stream.
 class Pusher {
  public:
-  Pusher(const PushSpec& spec, Rng rng);
+  Pusher(const PushSpec& spec, core::Rng rng);
   // At each control-step boundary, before the physics steps of that control step.
   void BeforeControlStep(World& world, double control_dt_s);
   // Before each physics step (holds an active force).
@@ -47,7 +47,7 @@ class Pusher {
 
  private:
   PushSpec spec_;
-  Rng rng_;
+  core::Rng rng_;
   double next_s_;
   double force_until_s_ = -1;
   Eigen::Vector3d force_W_ = Eigen::Vector3d::Zero();

@@ -2,7 +2,7 @@
 
 namespace solobench::sim {
 
-double Distribution::Sample(Rng& rng) const {
+double Distribution::Sample(core::Rng& rng) const {
   const double u = rng.Uniform01();
   return kind == Kind::kConstant ? lo : lo + (hi - lo) * u;
 }
@@ -19,7 +19,7 @@ RandomizationSpec RandomizationSpec::PaperTableI() {
   return s;
 }
 
-EpisodeParams SampleEpisodeParams(const RandomizationSpec& spec, int num_joints, Rng& rng) {
+EpisodeParams SampleEpisodeParams(const RandomizationSpec& spec, int num_joints, core::Rng& rng) {
   EpisodeParams p;
   p.friction = spec.friction.Sample(rng);
   p.restitution = spec.restitution.Sample(rng);

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "harness/sim/rng.h"
+#include "harness/core/rng.h"
 
 namespace solobench::sim {
 
@@ -20,7 +20,7 @@ struct Distribution {
 
   static Distribution Constant(double v) { return {Kind::kConstant, v, v}; }
   static Distribution Uniform(double lo, double hi) { return {Kind::kUniform, lo, hi}; }
-  double Sample(Rng& rng) const;
+  double Sample(core::Rng& rng) const;
   double Min() const { return lo; }
   double Max() const { return kind == Kind::kConstant ? lo : hi; }
 };
@@ -53,6 +53,6 @@ struct EpisodeParams {
 
 // Draws in the documented field order above (friction, restitution, mass, com x y z, joint
 // scales in joint order, spawn x y, yaw, linear velocity x y z, angular velocity x y z).
-EpisodeParams SampleEpisodeParams(const RandomizationSpec& spec, int num_joints, Rng& rng);
+EpisodeParams SampleEpisodeParams(const RandomizationSpec& spec, int num_joints, core::Rng& rng);
 
 }  // namespace solobench::sim

@@ -9,10 +9,10 @@ Simulation::Simulation(const RobotModel& model, const SimulationSpec& spec, uint
     : model_(model), spec_(spec) {
   if (spec.decimation < 1)
     throw std::invalid_argument("decimation must be ≥ 1, got " + std::to_string(spec.decimation));
-  const Rng root(seed);
-  Rng terrain_rng = root.Stream(kTerrainStream);
+  const core::Rng root(seed);
+  core::Rng terrain_rng = root.Stream(kTerrainStream);
   const HeightField field = GenerateTerrain(spec.terrain, terrain_rng, &terrain_info_);
-  Rng dr_rng = root.Stream(kRandomizationStream);
+  core::Rng dr_rng = root.Stream(kRandomizationStream);
   params_ = SampleEpisodeParams(spec.randomization, model.num_dofs(), dr_rng);
 
   WorldOptions opt;

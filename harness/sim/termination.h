@@ -5,6 +5,7 @@
 
 #include <string>
 
+#include "harness/core/status.h"
 #include "harness/sim/observation.h"
 
 namespace solobench::sim {
@@ -19,13 +20,10 @@ struct TerminationSpec {
   double max_joint_speed_rad_s = 500.0;
 };
 
-enum class EpisodeStatus { kRunning, kSurvived, kFell, kDiverged, kError };
-const char* ToString(EpisodeStatus status);
-
 struct Termination {
-  EpisodeStatus status = EpisodeStatus::kRunning;
+  core::EpisodeStatus status = core::EpisodeStatus::kRunning;
   std::string reason;  // which rule fired, with the values ("base_link contact 3.2 N")
-  bool done() const { return status != EpisodeStatus::kRunning; }
+  bool done() const { return status != core::EpisodeStatus::kRunning; }
 };
 
 // Checks the rules in the order divergence, contact, height, orientation.

@@ -52,7 +52,7 @@ struct Tile {
   double& at(int i, int j) { return h[static_cast<size_t>(j) * n + i]; }
 };
 
-void GenerateUneven(const TerrainSpec& spec, Rng& rng, Tile& tile, TerrainInfo& info) {
+void GenerateUneven(const TerrainSpec& spec, core::Rng& rng, Tile& tile, TerrainInfo& info) {
   const UnevenSpec& u = spec.uneven;
   const double vs = spec.vertical_scale_m;
   const int min_u = PyInt(u.min_height_m / vs);
@@ -94,7 +94,7 @@ void GenerateUneven(const TerrainSpec& spec, Rng& rng, Tile& tile, TerrainInfo& 
   }
 }
 
-void GenerateSteps(const TerrainSpec& spec, Rng& rng, Tile& tile, TerrainInfo& info) {
+void GenerateSteps(const TerrainSpec& spec, core::Rng& rng, Tile& tile, TerrainInfo& info) {
   const StepsSpec& s = spec.steps;
   const double vs = spec.vertical_scale_m, hs = spec.horizontal_scale_m;
   const int h_u = PyInt(s.max_height_m / vs);
@@ -311,7 +311,7 @@ double HeightField::HeightAt(double x_m, double y_m) const {
   return h00 + fy * (h01 - h00) + fx * (h11 - h01);
 }
 
-HeightField GenerateTerrain(const TerrainSpec& spec, Rng& rng, TerrainInfo* info_out) {
+HeightField GenerateTerrain(const TerrainSpec& spec, core::Rng& rng, TerrainInfo* info_out) {
   ValidateTerrainSpec(spec);
   TerrainInfo info;
   info.kind = spec.kind;

@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "harness/sim/rng.h"
+#include "harness/core/rng.h"
 
 namespace solobench::sim {
 
@@ -158,6 +158,6 @@ struct TerrainInfo {
 //   steps:  per rectangle: Below(#widths), Below(#lengths), Below(#x starts), Below(#y starts),
 //           Below(4) for the height, as discrete_obstacles_terrain calls np.random.choice.
 // The same seed gives a bit-identical field. info may be null.
-HeightField GenerateTerrain(const TerrainSpec& spec, Rng& rng, TerrainInfo* info);
+HeightField GenerateTerrain(const TerrainSpec& spec, core::Rng& rng, TerrainInfo* info);
 
 }  // namespace solobench::sim

@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "harness/sim/rng.h"
+#include "harness/core/rng.h"
 
 namespace solobench::train {
 
@@ -21,7 +21,7 @@ void ValidateArsConfig(const ArsConfig& c) {
 
 std::vector<Eigen::VectorXd> SampleDirections(uint64_t seed, int64_t iteration, int count,
                                               int dim) {
-  sim::Rng rng(sim::DeriveSeed({seed, static_cast<uint64_t>(iteration), kDirectionStream}));
+  core::Rng rng(core::DeriveSeed({seed, static_cast<uint64_t>(iteration), kDirectionStream}));
   std::vector<Eigen::VectorXd> out(count, Eigen::VectorXd(dim));
   for (auto& d : out) {
     for (int i = 0; i < dim; i += 2) {

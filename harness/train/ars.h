@@ -7,7 +7,7 @@
 // σ_R the standard deviation of the 2b kept returns. Observations are normalized by the running
 // mean and standard deviation of every state seen so far (V2); the statistics used during an
 // iteration are those at its start. Everything here is deterministic: directions come from
-// sim::Rng seeded with DeriveSeed({seed, iteration, kDirectionStream}).
+// core::Rng seeded with DeriveSeed({seed, iteration, kDirectionStream}).
 #pragma once
 
 #include <Eigen/Core>
@@ -29,7 +29,7 @@ void ValidateArsConfig(const ArsConfig& c);  // throws std::invalid_argument
 
 inline constexpr uint64_t kDirectionStream = 0x64697273;  // "dirs"
 
-// Standard normal draws from sim::Rng (Box–Muller on its documented uniforms).
+// Standard normal draws from core::Rng (Box–Muller on its documented uniforms).
 std::vector<Eigen::VectorXd> SampleDirections(uint64_t seed, int64_t iteration, int count, int dim);
 
 // One ARS step: `directions` and their returns (r_plus[i] for θ + νδ_i, r_minus[i] for θ − νδ_i).

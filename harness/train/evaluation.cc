@@ -5,8 +5,8 @@
 #include <map>
 #include <ostream>
 
+#include "harness/core/rng.h"
 #include "harness/episode/episode.h"
-#include "harness/sim/rng.h"
 #include "harness/train/parallel.h"
 #include "harness/train/trainer.h"
 #include "metrics/gait.h"
@@ -28,10 +28,11 @@ EvaluationSummary Evaluate(const sim::RobotModel& model, const TgPolicyParams& p
   std::vector<std::map<std::string, double>> m(episodes);
   std::vector<bool> survived(episodes);
   ParallelFor(episodes, threads, [&](int e) {
-    const auto out = episode::RunEpisode(
-        model, policy, spec, sim::DeriveSeed({seed, kEvalStream, 1000 + static_cast<uint64_t>(e)}));
+    const auto out =
+        episode::RunEpisode(model, policy, spec,
+                            core::DeriveSeed({seed, kEvalStream, 1000 + static_cast<uint64_t>(e)}));
     m[e] = out.metrics;
-    survived[e] = out.status == sim::EpisodeStatus::kSurvived;
+    survived[e] = out.status == core::EpisodeStatus::kSurvived;
   });
   EvaluationSummary s;
   s.vx_cmd = vx_cmd;

@@ -13,8 +13,8 @@
 #include <stdexcept>
 #include <thread>
 
+#include "harness/core/rng.h"
 #include "harness/episode/episode.h"
-#include "harness/sim/rng.h"
 #include "harness/sim/simulation.h"
 #include "harness/train/parallel.h"
 #include "metrics/gait.h"
@@ -36,7 +36,7 @@ sim::SimulationSpec SimSpec(const TrainConfig& c) {
 }
 
 episode::CommandSample DrawCommand(const TrainConfig& c, uint64_t rollout_seed) {
-  sim::Rng rng(sim::DeriveSeed({rollout_seed, kCommandStream}));
+  core::Rng rng(core::DeriveSeed({rollout_seed, kCommandStream}));
   episode::CommandSample cmd;
   cmd.vx_m_s = rng.Uniform(c.vx_min, c.vx_max);
   cmd.yaw_rate_rad_s = rng.Uniform(c.yaw_min, c.yaw_max);
@@ -234,37 +234,72 @@ TgPolicyParams ParamsFromTheta(const TrainConfig& c, const sim::RobotModel& mode
   return p;
 }
 
+namespace {
+
+// Sums a rollout's reward as the episode loop runs it: the reward of every control step the
+// robot survives, and the policy inputs it saw (for the observation normalizer).
+class RewardObserver final : public episode::EpisodeObserver {
+ public:
+  RewardObserver(const sim::RobotModel& model, const TgPolicy& policy, const RewardConfig& reward,
+                 bool collect_stats, RolloutResult* out)
+      : reward_(reward),
+        collect_stats_(collect_stats),
+        foot_r_(model.spec.feet.empty() ? 0.0 : model.spec.feet[0].radius_m),
+        pairs_(InPhasePairs(policy.params().gait)),
+        target_(model.num_dofs()),
+        out_(out) {}
+
+  void OnReset(const sim::Simulation&, const episode::PolicyState& state) override {
+    prev_target_ = static_cast<const TgState&>(state).prev_target;
+  }
+
+  void OnStep(const episode::StepView& step) override {
+    const auto& ts = static_cast<const TgState&>(step.policy_state);
+    if (collect_stats_) out_->stat.Push(ts.last_input);
+    const Eigen::VectorXd prev = prev_target_;
+    prev_target_ = ts.prev_target;  // this step's targets, the next step's previous ones
+    if (step.termination.done() && step.termination.status != core::EpisodeStatus::kSurvived) {
+      out_->fell = true;
+      return;
+    }
+    for (int i = 0; i < target_.size(); ++i) target_[i] = step.action[i].q_target_rad;
+    const sim::RobotState& state = step.sim.state();
+    tracked_ = FilterSpeeds(reward_, tracked_, InstantSpeeds(state), step.sim.control_dt_s());
+    const RewardTerms r = StepReward(reward_, state, step.command, tracked_, target_, prev,
+                                     ts.swing, ts.swing_progress, foot_r_, pairs_);
+    out_->ret += r.total();
+    ++out_->steps;
+  }
+
+ private:
+  const RewardConfig& reward_;
+  const bool collect_stats_;
+  const double foot_r_;
+  const std::vector<FootPair> pairs_;
+  Eigen::VectorXd target_, prev_target_;
+  TrackedSpeeds tracked_;  // the filter starts from rest, as the robot does
+  RolloutResult* out_;
+};
+
+}  // namespace
+
 RolloutResult Rollout(const sim::RobotModel& model, const TgPolicy& policy,
                       const sim::SimulationSpec& sim_spec, uint64_t seed,
                       const episode::CommandSample& command, double duration_s,
                       const RewardConfig& reward, bool collect_stats) {
   RolloutResult out;
   out.stat = RunningStat(policy.params().num_inputs());
-  sim::Simulation sim(model, sim_spec, seed);
-  const auto state = policy.NewEpisode();
-  auto& ts = static_cast<TgState&>(*state);
-  const double foot_r = model.spec.feet.empty() ? 0.0 : model.spec.feet[0].radius_m;
-  const long steps = std::lround(duration_s / sim.control_dt_s());
-  std::vector<sim::JointCommand> action;
-  Eigen::VectorXd target(model.num_dofs());
-  TrackedSpeeds tracked;  // the filter starts from rest, as the robot does
-  const std::vector<FootPair> pairs = InPhasePairs(policy.params().gait);
-  for (long k = 0; k < steps; ++k) {
-    const Eigen::VectorXd prev = ts.prev_target;
-    policy.Act(ts, sim.state(), command, &action);
-    if (collect_stats) out.stat.Push(ts.last_input);
-    for (int i = 0; i < model.num_dofs(); ++i) target[i] = action[i].q_target_rad;
-    const sim::Termination t = sim.ControlStep(action);
-    if (t.done() && t.status != sim::EpisodeStatus::kSurvived) {
-      out.fell = true;
-      break;
-    }
-    tracked = FilterSpeeds(reward, tracked, InstantSpeeds(sim.state()), sim.control_dt_s());
-    const RewardTerms r = StepReward(reward, sim.state(), command, tracked, target, prev, ts.swing,
-                                     ts.swing_progress, foot_r, pairs);
-    out.ret += r.total();
-    ++out.steps;
-  }
+  episode::EpisodeSpec spec;
+  spec.sim = sim_spec;
+  spec.commands.kind = episode::CommandKind::kConstant;
+  spec.commands.vx_m_s = command.vx_m_s;
+  spec.commands.yaw_rate_rad_s = command.yaw_rate_rad_s;
+  spec.duration_s = duration_s;
+  RewardObserver observer(model, policy, reward, collect_stats, &out);
+  const episode::EpisodeOutcome ended =
+      episode::RunEpisode(model, policy, spec, seed, {.observer = &observer, .record = false});
+  // a non-finite action is refused before the physics runs it: a fall all the same
+  if (ended.status != core::EpisodeStatus::kSurvived) out.fell = true;
   return out;
 }
 
@@ -383,7 +418,7 @@ TrainResult Train(const TrainConfig& c, const std::filesystem::path& robots_dir,
     const double eval_s = c.eval_s > 0 ? c.eval_s : c.rollout_s;
     std::vector<RolloutResult> ev(c.eval_episodes);
     ParallelFor(c.eval_episodes, c.threads, [&](int e) {
-      const uint64_t seed = sim::DeriveSeed({c.seed, kEvalStream, static_cast<uint64_t>(e)});
+      const uint64_t seed = core::DeriveSeed({c.seed, kEvalStream, static_cast<uint64_t>(e)});
       ev[e] = Rollout(model, policy, sim_spec, seed, DrawCommand(c, seed), eval_s, c.reward, false);
     });
     double sum = 0, alive = 0;
@@ -425,7 +460,7 @@ TrainResult Train(const TrainConfig& c, const std::filesystem::path& robots_dir,
       const int i = job / 2;
       const double sign = job % 2 == 0 ? 1.0 : -1.0;
       const uint64_t seed =
-          sim::DeriveSeed({c.seed, static_cast<uint64_t>(it), static_cast<uint64_t>(i)});
+          core::DeriveSeed({c.seed, static_cast<uint64_t>(it), static_cast<uint64_t>(i)});
       const TgPolicy policy(
           ParamsFromTheta(c, model, res.theta + sign * c.ars.noise_std * dirs[i], mean, sd), model);
       results[job] =

@@ -66,8 +66,8 @@ std::string Rows(const std::filesystem::path& dir) {
                                     solobench::run::ResultStore::Mode::kReadOnly);
   std::string s;
   for (const auto& r : store.Records()) {
-    s += r.job_hash + '|' + r.robot + '|' + r.variant + '|' + r.condition + '|' + r.status + '|' +
-         r.reason + '|' + std::to_string(r.seed) + '|';
+    s += r.job_hash + '|' + r.robot + '|' + r.variant + '|' + r.condition + '|' +
+         solobench::core::ToString(r.status) + '|' + r.reason + '|' + std::to_string(r.seed) + '|';
     s.append(reinterpret_cast<const char*>(&r.end_time_s), sizeof(double));
     for (const auto& [k, v] : r.metrics) {
       s += k;

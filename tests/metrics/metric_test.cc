@@ -127,7 +127,7 @@ TEST(ComputeMetrics, EpisodeThatFellBeforeTheWindow) {
   Trajectory traj = Solo9Turn();
   traj.samples.resize(151);  // fell at 3 s
   traj.end_time_s = traj.samples.back().t_s;
-  traj.status = "fell";
+  traj.status = core::EpisodeStatus::kFell;
   const auto m = ComputeMetrics(traj, {});
   EXPECT_EQ(m.at("survived"), 0.0);
   EXPECT_NEAR(m.at("end_time_s"), 3.0, 1e-9);

@@ -23,7 +23,7 @@ inline Trajectory MakeTrajectory(double duration_s,
   traj.duration_s = duration_s;
   traj.mass_kg = 2.5;
   traj.foot_names = {"FL", "FR", "HL", "HR"};
-  traj.status = "survived";
+  traj.status = core::EpisodeStatus::kSurvived;
   traj.reason = "time limit";
   const int steps = static_cast<int>(std::lround(duration_s / dt_s));
   for (int i = 0; i <= steps; ++i) {

@@ -14,16 +14,16 @@ namespace {
 
 const std::filesystem::path kRobots = std::filesystem::path(SOLOBENCH_SOURCE_DIR) / "robots";
 
-run::EpisodeJob StandJob(const std::string& robot, double duration_s, sim::TerrainKind terrain) {
-  run::EpisodeJob job;
-  job.robot = robot;
-  job.spec.duration_s = duration_s;
-  job.spec.sim.terrain.kind = terrain;
-  job.spec.policy.backend = "pd_hold";
-  job.policy_json = "pd_hold";
-  job.seed = 7;
-  job.hash = robot + "-test";
-  return job;
+// A robot standing under PD for `duration_s` on `terrain`.
+RenderSubject Stand(const std::string& robot, double duration_s, sim::TerrainKind terrain) {
+  RenderSubject s;
+  s.spec.duration_s = duration_s;
+  s.spec.sim.terrain.kind = terrain;
+  s.spec.policy.backend = "pd_hold";
+  s.seed = 7;
+  s.model = std::make_shared<const sim::RobotModel>(sim::LoadRobotModel(kRobots, robot));
+  s.policy = episode::MakePolicy(s.spec.policy, *s.model);
+  return s;
 }
 
 std::filesystem::path TempDir(const std::string& name) {
@@ -61,9 +61,7 @@ TEST_F(EpisodeRenderTest, FrameCount) {
 }
 
 TEST_F(EpisodeRenderTest, FramesAreTheNearestSamplesAndReplayExactly) {
-  const run::EpisodeJob job = StandJob("solo8", 1.0, sim::TerrainKind::kUneven);
-  const run::RunResources resources = run::LoadResources({job}, kRobots);
-  const RenderSubject subject = SubjectFor(job, resources);
+  const RenderSubject subject = Stand("solo8", 1.0, sim::TerrainKind::kUneven);
   const RecordedEpisode a = RecordEpisode(subject, 30, {0.5, 99});
   ASSERT_EQ(a.frames.size(), 30u);
   const double dt = a.outcome.trajectory.control_dt_s;
@@ -84,8 +82,7 @@ TEST_F(EpisodeRenderTest, FramesAreTheNearestSamplesAndReplayExactly) {
 }
 
 TEST_F(EpisodeRenderTest, OneSecondToMp4GifStillsAndPaths) {
-  const run::EpisodeJob job = StandJob("solo8", 1.0, sim::TerrainKind::kFlat);
-  const run::RunResources resources = run::LoadResources({job}, kRobots);
+  const RenderSubject subject = Stand("solo8", 1.0, sim::TerrainKind::kFlat);
   RenderRequest req;
   req.raster.width = 320;
   req.raster.height = 240;
@@ -93,7 +90,7 @@ TEST_F(EpisodeRenderTest, OneSecondToMp4GifStillsAndPaths) {
   req.stem = "solo8";
   req.mp4 = req.gif = req.paths = true;
   req.stills_s = {0.0, 0.5};
-  const RenderResult res = RenderEpisodes({SubjectFor(job, resources)}, req);
+  const RenderResult res = RenderEpisodes({subject}, req);
   EXPECT_EQ(res.frames, 30);
   for (const char* name :
        {"solo8.mp4", "solo8.gif", "solo8_t0.00s.png", "solo8_t0.50s.png", "solo8_paths.png"})
@@ -122,17 +119,15 @@ TEST_F(EpisodeRenderTest, OneSecondToMp4GifStillsAndPaths) {
 }
 
 TEST_F(EpisodeRenderTest, SideBySideTilesTheJobs) {
-  const std::vector<run::EpisodeJob> jobs = {StandJob("solo8", 0.4, sim::TerrainKind::kFlat),
-                                             StandJob("solo9", 0.4, sim::TerrainKind::kFlat)};
-  const run::RunResources resources = run::LoadResources(jobs, kRobots);
   RenderRequest req;
   req.raster.width = 160;
   req.raster.height = 120;
   req.out_dir = TempDir("side");
   req.stem = "pair";
   req.mp4 = true;
-  const RenderResult res =
-      RenderEpisodes({SubjectFor(jobs[0], resources), SubjectFor(jobs[1], resources)}, req);
+  const RenderResult res = RenderEpisodes(
+      {Stand("solo8", 0.4, sim::TerrainKind::kFlat), Stand("solo9", 0.4, sim::TerrainKind::kFlat)},
+      req);
   EXPECT_EQ(res.frames, 12);
   ASSERT_EQ(res.outcomes.size(), 2u);
   const std::string probe = Capture(

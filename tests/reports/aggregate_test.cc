@@ -19,7 +19,7 @@ metrics::EpisodeRecord Episode(int repeat, int episode, const std::string& statu
   r.robot = "solo9";
   r.repeat = repeat;
   r.episode = episode;
-  r.status = status;
+  r.status = *core::ParseStatus(status);
   return r;
 }
 
@@ -57,17 +57,18 @@ TEST(Aggregate, OneRepeatHasNoSpread) {
 
 TEST(Aggregate, EveryStatusIsCountedAndOnlySurvivalSurvives) {
   std::vector<metrics::EpisodeRecord> records = {
-      Episode(0, 0, "survived"), Episode(0, 1, "fell"),  Episode(0, 2, "diverged"),
-      Episode(0, 3, "error"),    Episode(0, 4, "weird"),
+      Episode(0, 0, "survived"),
+      Episode(0, 1, "fell"),
+      Episode(0, 2, "diverged"),
+      Episode(0, 3, "error"),
   };
   const auto row = GroupBy(records, {}).at(0);
-  EXPECT_EQ(row.episodes, 5);
+  EXPECT_EQ(row.episodes, 4);
   EXPECT_EQ(row.status.survived, 1);
   EXPECT_EQ(row.status.fell, 1);
   EXPECT_EQ(row.status.diverged, 1);
   EXPECT_EQ(row.status.error, 1);
-  EXPECT_EQ(row.status.other, 1);
-  EXPECT_DOUBLE_EQ(row.survival_mean_pct, 20.0);  // an error is not a survival
+  EXPECT_DOUBLE_EQ(row.survival_mean_pct, 25.0);  // an error is not a survival
 }
 
 TEST(Aggregate, NanMetricsAreExcludedAndCounted) {
@@ -174,16 +175,6 @@ TEST(NaturalLess, NumbersCompareByValue) {
   EXPECT_TRUE(NaturalLess("crawl", "leap"));
   EXPECT_FALSE(NaturalLess("a", "a"));
   EXPECT_NE(NaturalLess("01", "1"), NaturalLess("1", "01"));  // still a strict order
-}
-
-TEST(SplitMix64, MatchesTheReferenceSequence) {
-  // the first outputs for seed 0 of Vigna's splitmix64.c
-  SplitMix64 rng(0);
-  EXPECT_EQ(rng.Next(), 0xe220a8397b1dcdafULL);
-  EXPECT_EQ(rng.Next(), 0x6e789e6aa1b965f4ULL);
-  EXPECT_EQ(rng.Next(), 0x06c45d188009454fULL);
-  SplitMix64 bounded(7);
-  for (int i = 0; i < 1000; ++i) EXPECT_LT(bounded.Below(3), 3u);
 }
 
 TEST(Bootstrap, DeterministicAndPinned) {

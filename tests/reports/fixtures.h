@@ -44,24 +44,24 @@ inline std::vector<metrics::EpisodeRecord> Records() {
           r.episode = episode;
           r.seed = static_cast<uint64_t>(1000 + records.size());
           r.job_hash = "job" + std::to_string(records.size());
-          r.status = "survived";
+          r.status = core::EpisodeStatus::kSurvived;
           r.reason = "time limit";
           r.end_time_s = 15;
           r.wall_s = 0.5;
           if (robot == "solo8" && push_m_s == 1.0 && episode == 1) {
-            r.status = "fell";
+            r.status = core::EpisodeStatus::kFell;
             r.reason = "base height below 0.1 m";
             r.end_time_s = 3.5;
           } else if (robot == "solo8" && push_m_s == 1.0 && repeat == 1 && episode == 2) {
-            r.status = "diverged";
+            r.status = core::EpisodeStatus::kDiverged;
             r.reason = "joint velocity not finite";
             r.end_time_s = 7.25;
           } else if (robot == "solo9" && push_m_s == 1.0 && repeat == 0 && episode == 2) {
-            r.status = "error";
+            r.status = core::EpisodeStatus::kError;
             r.reason = "policy: cannot read \"solo9_trot.pt\"";
             r.end_time_s = 0;
           }
-          const bool survived = r.status == "survived";
+          const bool survived = r.status == core::EpisodeStatus::kSurvived;
           r.metrics["yaw_rate_mae_rad_s"] =
               0.1 + 0.01 * episode + 0.02 * repeat + (robot == "solo8" ? 0.05 : 0.0);
           r.metrics["distance_m"] = 10 - 2 * push_m_s + 0.5 * episode;
@@ -87,7 +87,9 @@ inline std::vector<AggregateRow> ByRobotAndPush() {
 inline RunContext Context() {
   RunContext context = CollectProvenance(SOLOBENCH_SOURCE_DIR,
                                          {"solobench", "run", "--scenario", "push sweep.json"});
-  context.scenarios = {{"push_sweep", "3f2a9c0d"}};
+  context.scenarios.emplace_back();
+  context.scenarios.back().name = "push_sweep";
+  context.scenarios.back().hash = "3f2a9c0d";
   context.seeds = {1000, 2000};
   return context;
 }

@@ -73,7 +73,7 @@ Results MakeResults() {
     r.records[i].job_hash = hash;
   }
   for (auto& rec : r.records)
-    if (rec.status == "fell" && r.failed_hash.empty()) {
+    if (rec.status == core::EpisodeStatus::kFell && r.failed_hash.empty()) {
       r.failed_hash = rec.job_hash;
       rec.reason = "<script>alert('x')</script> & \"more\"";
     }
@@ -107,7 +107,9 @@ RunContext Context() {
   c.git_dirty = true;
   c.host = "bench-host";
   c.command_line = "solobench run scenarios/ci/quick.json --out 'a b'";
-  c.scenarios = {{"push_sweep", "feedface"}};
+  c.scenarios.emplace_back();
+  c.scenarios.back().name = "push_sweep";
+  c.scenarios.back().hash = "feedface";
   c.seeds = {7};
   return c;
 }

@@ -18,7 +18,7 @@ metrics::EpisodeRecord Episode(const std::string& scenario, const std::string& s
   r.condition_label = "push=0.5";
   r.episode = episode;
   r.seed = 40 + episode;
-  r.status = status;
+  r.status = *core::ParseStatus(status);
   r.reason = reason;
   r.end_time_s = 3.5;
   r.wall_s = 0.25;

@@ -17,7 +17,7 @@ metrics::EpisodeRecord Episode(const std::string& robot, const std::string& vari
   r.variant = variant;
   r.repeat = repeat;
   r.episode = episode;
-  r.status = survived ? "survived" : "fell";
+  r.status = survived ? core::EpisodeStatus::kSurvived : core::EpisodeStatus::kFell;
   return r;
 }
 

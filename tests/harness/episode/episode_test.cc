@@ -18,13 +18,13 @@ TEST(Episode, PdHoldSurvivesAndRecordsEveryControlStep) {
   spec.metrics.steady_start_s = 0.5;
   const auto policy = MakePolicy(spec.policy, m);
   const EpisodeOutcome out = RunEpisode(m, *policy, spec, 1);
-  EXPECT_EQ(out.status, sim::EpisodeStatus::kSurvived);
+  EXPECT_EQ(out.status, core::EpisodeStatus::kSurvived);
   EXPECT_EQ(out.trajectory.samples.size(), 101u);  // t = 0 plus 100 steps of 20 ms
   EXPECT_NEAR(out.trajectory.end_time_s, 2.0, 1e-9);
   EXPECT_EQ(out.trajectory.samples.back().cmd_yaw_rate_rad_s, -0.4);
   EXPECT_EQ(out.trajectory.waist_joint, 4);
   EXPECT_EQ(out.trajectory.foot_names, (std::vector<std::string>{"FL", "FR", "HL", "HR"}));
-  EXPECT_EQ(out.trajectory.status, "survived");
+  EXPECT_EQ(out.trajectory.status, core::EpisodeStatus::kSurvived);
   // a standing robot tracks none of a turning command: the metric says so
   EXPECT_NEAR(out.metrics.at("yaw_rate_mae_rad_s"), 0.4, 0.05);
 }
@@ -54,7 +54,7 @@ TEST(Episode, NanActionIsDivergedWithStepAndJoint) {
   EpisodeSpec spec;
   spec.duration_s = 1.0;
   const EpisodeOutcome out = RunEpisode(m, NanAt(7), spec, 1);
-  EXPECT_EQ(out.status, sim::EpisodeStatus::kDiverged);
+  EXPECT_EQ(out.status, core::EpisodeStatus::kDiverged);
   EXPECT_EQ(out.reason, "non-finite action at control step 7, joint FR_HFE");
   EXPECT_EQ(out.trajectory.samples.size(), 8u);
 }
@@ -64,7 +64,7 @@ TEST(Episode, CancelStopsAtTheNextControlStep) {
   EpisodeSpec spec;
   std::atomic<bool> cancel{true};
   const auto policy = MakePolicy(spec.policy, m);
-  const EpisodeOutcome out = RunEpisode(m, *policy, spec, 1, &cancel);
+  const EpisodeOutcome out = RunEpisode(m, *policy, spec, 1, {.cancel = &cancel});
   EXPECT_TRUE(out.cancelled);
   EXPECT_EQ(out.trajectory.samples.size(), 1u);
 }

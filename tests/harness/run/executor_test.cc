@@ -21,7 +21,7 @@ std::filesystem::path TempDb(const std::string& name) {
 std::string Canonical(const std::vector<metrics::EpisodeRecord>& rows) {
   std::string s;
   for (const auto& r : rows) {
-    s += r.job_hash + r.status + r.reason + std::to_string(r.seed);
+    s += r.job_hash + core::ToString(r.status) + r.reason + std::to_string(r.seed);
     s.append(reinterpret_cast<const char*>(&r.end_time_s), sizeof(double));
     for (const auto& [k, v] : r.metrics) {
       s += k;
@@ -73,10 +73,10 @@ TEST(Executor, AThrowingEpisodeIsAnErrorRowAndTheRunGoesOn) {
   FinalizeJob(jobs[1]);
   const auto rows = RunAll(jobs, 2, "error.sqlite");
   ASSERT_EQ(rows.size(), 3u);
-  EXPECT_EQ(rows[1].status, "error");
+  EXPECT_EQ(rows[1].status, core::EpisodeStatus::kError);
   EXPECT_EQ(rows[1].reason, "duration_s must be > 0, got -1.000000");
-  EXPECT_EQ(rows[0].status, "survived");
-  EXPECT_EQ(rows[2].status, "survived");
+  EXPECT_EQ(rows[0].status, core::EpisodeStatus::kSurvived);
+  EXPECT_EQ(rows[2].status, core::EpisodeStatus::kSurvived);
 }
 
 TEST(Executor, CancelKeepsFinishedEpisodesOnly) {

@@ -15,7 +15,7 @@ TEST(Job, HashNamesEverythingThatDecidesTheEpisode) {
   b.index = 99;               // position in a list: not part of the identity
   b.condition_label = "x=1";  // a label: not part of the identity
   FinalizeJob(b);
-  EXPECT_EQ(a.hash, b.hash);
+  EXPECT_EQ(a.job_hash, b.job_hash);
   for (auto edit : std::vector<void (*)(EpisodeJob&)>{
            [](EpisodeJob& j) { j.seed += 1; }, [](EpisodeJob& j) { j.robot = "solo12"; },
            [](EpisodeJob& j) { j.variant = "free"; },
@@ -25,9 +25,9 @@ TEST(Job, HashNamesEverythingThatDecidesTheEpisode) {
     EpisodeJob c = a;
     edit(c);
     FinalizeJob(c);
-    EXPECT_NE(c.hash, a.hash);
+    EXPECT_NE(c.job_hash, a.job_hash);
   }
-  EXPECT_EQ(a.hash.size(), 32u);
+  EXPECT_EQ(a.job_hash.size(), 32u);
 }
 
 TEST(Job, EpisodeSeedsAreDistinctAndFitSqliteIntegers) {
@@ -43,10 +43,24 @@ TEST(Job, EpisodeSeedsAreDistinctAndFitSqliteIntegers) {
   EXPECT_NE(EpisodeSeed(1, 2, 3), EpisodeSeed(2, 2, 3));
 }
 
-TEST(Job, HashHexIsStableAndSensitive) {
-  EXPECT_EQ(HashHex("abc"), HashHex("abc"));
-  EXPECT_NE(HashHex("abc"), HashHex("abd"));
-  EXPECT_NE(HashHex(""), HashHex(std::string(1, '\0')));
+TEST(Job, PinnedHashAndSeedKeepStoredResultsFindable) {
+  // from a separate transcription of FinalizeJob's key and EpisodeSeed; a change here means
+  // every results store must be rerun, so it must be deliberate (bump kResultsVersion)
+  EXPECT_EQ(EpisodeSeed(7, 0, 0), 3712514915323834603ULL);
+  EXPECT_EQ(EpisodeSeed(1234, 2, 5), 6537815176721050705ULL);
+  EpisodeJob j;
+  j.scenario_hash = "scenhash";
+  j.model_hash = "modelhash";
+  j.robot = "solo9";
+  j.variant = "default";
+  j.gait = "trot";
+  j.policy_json = "{\"backend\":\"pd_hold\"}";
+  j.condition = "{}";
+  j.repeat = 2;
+  j.episode = 5;
+  j.seed = EpisodeSeed(1234, 2, 5);
+  FinalizeJob(j);
+  EXPECT_EQ(j.job_hash, "7d70bde1ff00b07cd25c2d8411607b4a");
 }
 
 }  // namespace

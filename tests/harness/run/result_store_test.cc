@@ -26,7 +26,7 @@ metrics::EpisodeRecord Record(const std::string& hash, double value) {
   r.variant = "free";
   r.condition = "{\"/x\":0.5}";
   r.seed = (uint64_t{1} << 62) + 12345;
-  r.status = "fell";
+  r.status = core::EpisodeStatus::kFell;
   r.reason = "base_front ground contact 3.2 N";
   r.end_time_s = 7.26;
   r.metrics["survival"] = 0;

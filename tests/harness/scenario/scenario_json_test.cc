@@ -139,7 +139,10 @@ ScenarioSpec Sample() {
   s.repeats = 2;
   s.seed = 42;
   s.metrics = {2.0, 0.05, ""};
-  s.outputs = {{OutputFormat::kLatex, OutputFormat::kJunit}, {GroupKey::kGait}};
+  s.outputs.formats = {"latex", "junit"};
+  s.outputs.group_by = {GroupKey::kGait};
+  s.outputs.summary_metrics = {"turning_radius_m"};
+  s.outputs.paper_table = {"III", ""};
   s.render = {"top", 320, 240, 25, "checker"};
   SweepSpec sweep;
   sweep.grid = std::vector<GridAxis>{{{"/terrain/kind"}, {"flat", "steps"}, "terrain"}};
@@ -279,7 +282,6 @@ TEST(ScenarioJsonTest, Pointers) {
 
 TEST(ScenarioJsonTest, EnumNamesAreInEnumOrder) {
   EXPECT_EQ(RandomizationPresetNames(), (std::vector<std::string>{"none", "paper_table_i"}));
-  EXPECT_EQ(OutputFormatNames().at(static_cast<size_t>(OutputFormat::kJunit)), "junit");
   EXPECT_EQ(GroupKeyNames().at(static_cast<size_t>(GroupKey::kCondition)), "condition");
 }
 

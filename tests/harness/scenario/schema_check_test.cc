@@ -35,7 +35,7 @@ TEST(SchemaTest, EnumsEqualTheCodesNames) {
   EXPECT_EQ(Enum({"commands", "kind"}), episode::CommandKindNames());
   EXPECT_EQ(Enum({"disturbances", "0", "kind"}), sim::PushKindNames());
   EXPECT_EQ(Enum({"randomization", "preset"}), RandomizationPresetNames());
-  EXPECT_EQ(Enum({"outputs", "formats", "0"}), OutputFormatNames());
+  // outputs.formats: reports/formats.h's registry (tests/harness/run/outputs_test.cc)
   EXPECT_EQ(Enum({"outputs", "group_by", "0"}), GroupKeyNames());
 }
 

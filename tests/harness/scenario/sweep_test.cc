@@ -74,7 +74,7 @@ TEST(SweepTest, RandomSamplesAreSeededAndPrefixStable) {
     EXPECT_NE(p.label.find(" kind="), std::string::npos);
   }
   // sample i draws from Rng(DeriveSeed({seed, i})), one draw per parameter in order
-  sim::Rng rng(sim::DeriveSeed({7, 2}));
+  core::Rng rng(core::DeriveSeed({7, 2}));
   const double mu = rng.Uniform(0.2, 2.5);
   const Lines kinds = {"flat", "uneven", "steps"};
   EXPECT_EQ(five[2].overrides["/randomization/friction"], mu);

@@ -7,6 +7,8 @@
 namespace solobench::sim {
 namespace {
 
+using core::Rng;
+
 const std::filesystem::path kRobots = std::filesystem::path(SOLOBENCH_SOURCE_DIR) / "robots";
 
 class Pushes : public ::testing::Test {

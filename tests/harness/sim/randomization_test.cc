@@ -5,6 +5,8 @@
 namespace solobench::sim {
 namespace {
 
+using core::Rng;
+
 TEST(Distribution, ConstantAndUniform) {
   Rng r(1);
   EXPECT_EQ(Distribution::Constant(2.5).Sample(r), 2.5);

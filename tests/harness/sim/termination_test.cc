@@ -9,6 +9,8 @@
 namespace solobench::sim {
 namespace {
 
+using core::EpisodeStatus;
+
 const std::filesystem::path kRobots = std::filesystem::path(SOLOBENCH_SOURCE_DIR) / "robots";
 
 TEST(Termination, StandingRobotKeepsRunning) {

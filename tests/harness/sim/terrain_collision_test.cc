@@ -10,6 +10,8 @@
 namespace solobench::sim {
 namespace {
 
+using core::Rng;
+
 // A bare collision world holding only the terrain, for ray casts.
 class RayWorld {
  public:

@@ -11,6 +11,8 @@
 namespace solobench::sim {
 namespace {
 
+using core::Rng;
+
 TerrainSpec Spec(TerrainKind kind) {
   TerrainSpec spec;
   spec.kind = kind;

@@ -1,4 +1,5 @@
-// Rng: the only source of randomness in an episode.
+// Rng: the only source of randomness in solobench: episodes, sweeps, training and the
+// bootstrap all draw from it.
 //
 // std::uniform_real_distribution and friends are implementation-defined, so the same seed could
 // give different draws with another standard library. Rng fixes every bit: xoshiro256** seeded
@@ -8,7 +9,7 @@
 #include <cstdint>
 #include <initializer_list>
 
-namespace solobench::sim {
+namespace solobench::core {
 
 // SplitMix64 step: a fixed mixing function, also used to derive per-episode seeds.
 constexpr uint64_t SplitMix64(uint64_t& state) {
@@ -17,6 +18,25 @@ constexpr uint64_t SplitMix64(uint64_t& state) {
   z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
   return z ^ (z >> 31);
 }
+
+// The SplitMix64 sequence itself (Steele, Lea, Flood 2014), for draws that need no more than
+// it: the bootstrap's resampling indices.
+class SplitMix64Stream {
+ public:
+  explicit constexpr SplitMix64Stream(uint64_t seed) : state_(seed) {}
+  constexpr uint64_t Next() { return SplitMix64(state_); }
+  // Uniform in [0, n) by Lemire's multiply-shift map (bias below n / 2^64), n > 0.
+  constexpr uint64_t Below(uint64_t n) { return MultiplyShift(Next(), n); }
+
+  // x * n / 2^64: maps 64 random bits to [0, n).
+  static constexpr uint64_t MultiplyShift(uint64_t x, uint64_t n) {
+    __extension__ using u128 = unsigned __int128;
+    return static_cast<uint64_t>((static_cast<u128>(x) * n) >> 64);
+  }
+
+ private:
+  uint64_t state_;
+};
 
 // A seed for (scenario seed, job index, stream...) that does not depend on thread or machine.
 // Each part is mixed into the full hash so far, so no two short tuples collide in practice.
@@ -57,9 +77,7 @@ class Rng {
 
   // Uniform integer in [0, n) for n > 0 (Lemire's multiply; the tiny bias for huge n is
   // irrelevant here and keeps the draw count fixed at one, which keeps streams aligned).
-  uint64_t Below(uint64_t n) {
-    return static_cast<uint64_t>((static_cast<unsigned __int128>(NextU64()) * n) >> 64);
-  }
+  uint64_t Below(uint64_t n) { return SplitMix64Stream::MultiplyShift(NextU64(), n); }
 
   // Uniform integer in [lo, hi], inclusive.
   int64_t UniformInt(int64_t lo, int64_t hi) {
@@ -79,4 +97,4 @@ class Rng {
   uint64_t s_[4];
 };
 
-}  // namespace solobench::sim
+}  // namespace solobench::core

@@ -1,10 +1,10 @@
-#include "harness/sim/rng.h"
+#include "harness/core/rng.h"
 
 #include <gtest/gtest.h>
 
 #include <set>
 
-namespace solobench::sim {
+namespace solobench::core {
 namespace {
 
 TEST(Rng, SameSeedSameStreamDifferentSeedDiffers) {
@@ -19,13 +19,28 @@ TEST(Rng, SameSeedSameStreamDifferentSeedDiffers) {
 }
 
 TEST(Rng, PinnedOutputsKeepResultsComparableAcrossVersions) {
-  // changing these changes every stored result: it must be a deliberate act
+  // Changing these changes every stored result: it must be a deliberate act. The literals come
+  // from a separate transcription of xoshiro256** (Blackman, Vigna) seeded through SplitMix64.
   Rng r(1);
-  const uint64_t first = r.NextU64();
-  Rng again(1);
-  EXPECT_EQ(again.NextU64(), first);
-  EXPECT_EQ(DeriveSeed({1, 2}), DeriveSeed({1, 2}));
-  EXPECT_NE(DeriveSeed({1, 2}), DeriveSeed({2, 1}));
+  EXPECT_EQ(r.NextU64(), 0xb3f2af6d0fc710c5ULL);
+  EXPECT_EQ(r.NextU64(), 0x853b559647364ceaULL);
+  EXPECT_EQ(r.NextU64(), 0x92f89756082a4514ULL);
+  EXPECT_EQ(DeriveSeed({1, 2}), 0x36990d1ab6ee4db8ULL);
+  EXPECT_EQ(DeriveSeed({2, 1}), 0xe932956f18ce8efaULL);
+  EXPECT_EQ(Rng(42).Uniform01(), 0.08386297105988216);
+  Rng below(42);
+  below.NextU64();
+  EXPECT_EQ(below.Below(10), 3u);
+}
+
+TEST(SplitMix64Stream, MatchesTheReferenceSequence) {
+  // the first outputs for seed 0 of Vigna's splitmix64.c
+  SplitMix64Stream rng(0);
+  EXPECT_EQ(rng.Next(), 0xe220a8397b1dcdafULL);
+  EXPECT_EQ(rng.Next(), 0x6e789e6aa1b965f4ULL);
+  EXPECT_EQ(rng.Next(), 0x06c45d188009454fULL);
+  SplitMix64Stream bounded(7);
+  for (int i = 0; i < 1000; ++i) EXPECT_LT(bounded.Below(3), 3u);
 }
 
 TEST(Rng, DrawsStayInRange) {
@@ -53,4 +68,4 @@ TEST(Rng, StreamsAreIndependentOfParentDraws) {
 }
 
 }  // namespace
-}  // namespace solobench::sim
+}  // namespace solobench::core

@@ -1,0 +1,129 @@
+#include "harness/run/plan.h"
+
+#include <set>
+#include <sstream>
+
+namespace solobench::run {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// Why `file` cannot be a policy file, or "" when it can be read as one.
+std::string PolicyFileProblem(const fs::path& file) {
+  std::error_code ec;
+  const fs::file_status st = fs::status(file, ec);
+  if (ec || !fs::exists(st)) return "no such file";
+  if (fs::is_directory(st)) return "a directory";
+  if (!fs::is_regular_file(st)) return "not a regular file";  // a device would read forever
+  return "";
+}
+
+// One scenario file into `plan`, its problems into `lines`.
+class ScenarioPlanner {
+ public:
+  ScenarioPlanner(const fs::path& file, const PlanOptions& options, Plan& plan,
+                  std::vector<std::string>& lines)
+      : file_(file.string()), options_(options), plan_(plan), lines_(lines) {}
+
+  void Run() {
+    scenario::LoadOptions load;
+    load.sets = options_.sets;
+    load.robots_dir = options_.robots_dir;
+    PlannedScenario s;
+    try {
+      s.loaded = scenario::LoadScenario(file_, load);
+      s.conditions = scenario::ExpandSweep(s.loaded);  // every combination, checked once
+    } catch (const scenario::ScenarioError& e) {
+      lines_ = e.lines();
+      return;
+    }
+    if (!LoadModels(s.loaded.spec) || !LoadPolicies(s)) return;
+    s.hash = ScenarioHash(s.loaded.spec);
+    std::vector<EpisodeJob> jobs =
+        ExpandJobs(s.loaded, s.conditions, plan_.jobs.size(), options_.expand, plan_.resources);
+    for (auto& j : jobs) plan_.jobs.push_back(std::move(j));
+    plan_.scenarios.push_back(std::move(s));
+  }
+
+ private:
+  void Line(const std::string& pointer, const std::string& expected, const std::string& got) {
+    const std::string line = file_ + ": " + pointer + ": expected " + expected + ", got " + got;
+    if (seen_.insert(line).second) lines_.push_back(line);
+  }
+
+  bool LoadModels(const scenario::ScenarioSpec& spec) {
+    for (size_t i = 0; i < spec.robots.size(); ++i) {
+      try {
+        plan_.resources.Model(options_.robots_dir, spec.robots[i].robot);
+      } catch (const std::exception& e) {
+        Line("/robots/" + std::to_string(i) + "/robot", "a robot whose model loads", e.what());
+      }
+    }
+    return lines_.empty();
+  }
+
+  // Every policy any condition, robot and gait uses, whatever the shard: a shard refuses what
+  // the whole run would.
+  bool LoadPolicies(const PlannedScenario& s) {
+    for (const scenario::Condition& c : s.conditions) {
+      for (const scenario::RobotEntry& entry : c.spec.robots) {
+        for (const std::string& gait : c.spec.gaits) LoadPolicy(c, entry.robot, gait);
+      }
+    }
+    return lines_.empty();
+  }
+
+  void LoadPolicy(const scenario::Condition& c, const std::string& robot, const std::string& gait) {
+    const episode::PolicySpec policy = scenario::PolicyFor(c.spec, robot, gait);
+    const std::string at = scenario::PolicyPointer(c.spec, robot, gait);
+    if (!policy.file.empty()) {
+      const std::string problem = PolicyFileProblem(policy.file);
+      if (!problem.empty()) {
+        Line(at + "/file", "a policy file for " + robot + " " + gait,
+             "\"" + policy.file + "\" (" + problem + ")");
+        return;
+      }
+    }
+    auto& loaded = plan_.resources.policies[{robot, PolicyIdentity(policy)}];
+    if (loaded) return;
+    try {
+      loaded = episode::MakePolicy(policy, *plan_.resources.models.at(robot));
+    } catch (const std::exception& e) {
+      plan_.resources.policies.erase({robot, PolicyIdentity(policy)});
+      // a backend's message may hold several lines (a manifest lists every problem)
+      std::istringstream what(e.what());
+      for (std::string line; std::getline(what, line);)
+        Line(at, "a policy that loads for " + robot + " " + gait, line);
+    }
+  }
+
+  const std::string file_;
+  const PlanOptions& options_;
+  Plan& plan_;
+  std::vector<std::string>& lines_;
+  std::set<std::string> seen_;  // a policy shared by many conditions is reported once
+};
+
+}  // namespace
+
+Plan MakePlan(const std::vector<fs::path>& files, const PlanOptions& options) {
+  Plan plan;
+  for (const fs::path& file : files) {
+    std::vector<std::string> lines;
+    try {
+      ScenarioPlanner(file, options, plan, lines).Run();
+    } catch (const std::exception& e) {
+      // a missing schema or robots folder is still a line about this file, not a crash
+      lines.push_back(file.string() + ": expected a scenario that can be checked, got " + e.what());
+    }
+    for (auto& l : lines) plan.problems.push_back(std::move(l));
+  }
+  return plan;
+}
+
+void ThrowIfProblems(const Plan& plan) {
+  if (!plan.problems.empty()) throw scenario::ScenarioError(plan.problems);
+}
+
+}  // namespace solobench::run
