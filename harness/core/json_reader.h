@@ -15,7 +15,8 @@
 //
 // ReadObject runs it with a FieldCollector and reads the object: unknown keys (naming the allowed
 // ones), missing required keys, wrong types and numbers out of range are each reported. Fields
-// whose check is not a type and a range are Custom; After runs a check across fields once the
+// may be numbers, booleans, strings, std::array, std::vector, std::optional or visited structs;
+// a string of fixed names is OneOf; others are Custom; After runs a check across fields once the
 // object is read.
 #pragma once
 
@@ -136,6 +137,10 @@ struct IsStdArray : std::false_type {};
 template <class T, size_t N>
 struct IsStdArray<std::array<T, N>> : std::true_type {};
 template <class T>
+struct IsOptional : std::false_type {};
+template <class T>
+struct IsOptional<std::optional<T>> : std::true_type {};
+template <class T>
 struct IsStdVector : std::false_type {};
 template <class T>
 struct IsStdVector<std::vector<T>> : std::true_type {};
@@ -154,6 +159,8 @@ std::string ExpectedOf(Range range) {
     return "string";
   } else if constexpr (std::is_floating_point_v<T> || std::is_integral_v<T>) {
     return range.Text(std::is_integral_v<T>);
+  } else if constexpr (IsOptional<T>::value) {
+    return ExpectedOf<typename T::value_type>(range);
   } else if constexpr (IsStdArray<T>::value) {
     const std::string item = ExpectedOf<typename T::value_type>(range);
     const size_t n = std::tuple_size_v<T>;
@@ -181,6 +188,13 @@ class FieldCollector {
   void Required(const char* key, T& field, Range range = {}) {
     Add(key, true, field, range);
   }
+  // An optional string key that must be one of `names`.
+  void OneOf(const char* key, std::string& field, Names names) {
+    const std::string expected = "one of " + QuotedList(names);
+    Custom(key, false, expected, [this, &field, names](const Json& v, const std::string& p) {
+      if (r_.OneOf(v, p, names)) field = v.get<std::string>();
+    });
+  }
   // A key read by `read`; a missing required one expects `expected`.
   void Custom(const char* key, bool required, std::string expected, ReadFn read) {
     fields_.push_back({key, required, std::move(expected), std::move(read)});
@@ -194,6 +208,7 @@ class FieldCollector {
     after_.push_back(std::move(check));
   }
 
+  JsonReader& reader() { return r_; }
   const std::vector<Field>& fields() const { return fields_; }
   void Finish(const std::string& ptr) const {
     for (const auto& check : after_) check(r_, ptr);
@@ -231,8 +246,16 @@ void ReadValue(JsonReader& r, const Json& v, const std::string& ptr, T& out, Ran
     if (!r.Is(v, ptr, v.is_number_integer() && fit.Contains(v.get<double>()), range.Text(true)))
       return;
     out = v.get<T>();
+  } else if constexpr (IsOptional<T>::value) {
+    out.emplace();  // a key given sets the optional, whatever the value's problems
+    ReadValue(r, v, ptr, *out, range);
   } else if constexpr (IsStdArray<T>::value) {
-    if (!r.Is(v, ptr, v.is_array() && v.size() == out.size(), ExpectedOf<T>(range))) return;
+    if (!v.is_array()) return void(r.Is(v, ptr, false, ExpectedOf<T>(range)));
+    if (v.size() != out.size()) {  // the count says more than "an array"
+      const std::string n = std::to_string(v.size());
+      return r.Error(ptr, ExpectedOf<T>(range),
+                     "an array of " + n + (n == "1" ? " item" : " items"));
+    }
     for (size_t i = 0; i < out.size(); ++i) ReadValue(r, v[i], Pointer(ptr, i), out[i], range);
   } else if constexpr (IsStdVector<T>::value) {
     if (!r.Is(v, ptr, v.is_array(), "an array")) return;

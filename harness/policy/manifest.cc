@@ -1,58 +1,34 @@
 #include "harness/policy/manifest.h"
 
 #include <algorithm>
-#include <functional>
 #include <optional>
 #include <stdexcept>
 
-#include "robots/file_checks.h"
+#include "harness/core/json_reader.h"
 
 namespace solobench::policy {
 
 namespace {
 
 namespace fs = std::filesystem;
-using Json = nlohmann::ordered_json;
+using core::Describe;
+using core::Join;
+using core::Json;
+using core::Pointer;
+using core::Quote;
+using core::QuotedList;
+using core::Range;
 using Names = std::vector<std::string>;
-using robots::detail::Pointer;
-
-std::string Join(const Names& items, const std::string& sep) {
-  std::string out;
-  for (const auto& item : items) out += (out.empty() ? "" : sep) + item;
-  return out;
-}
-
-std::string Quote(const std::string& s) { return Json(s).dump(); }
-
-std::string QuotedList(const Names& names) {
-  Names quoted;
-  for (const auto& n : names) quoted.push_back(Quote(n));
-  return Join(quoted, ", ");
-}
-
-std::string Describe(const Json& v) {
-  if (v.is_string()) return "string " + v.dump();
-  if (v.is_object()) return "an object";
-  if (v.is_array()) return "an array";
-  if (v.is_boolean()) return "boolean " + v.dump();
-  return v.dump();
-}
 
 // Reads one manifest, collecting errors in file order.
 class ManifestReader {
  public:
-  ManifestReader(std::string file, PolicyManifest& m) : file_(std::move(file)), m_(m) {}
+  ManifestReader(std::string file, PolicyManifest& m) : r_(std::move(file)), m_(m) {}
 
-  void Error(const std::string& ptr, const std::string& expected, const std::string& got) {
-    errors_.push_back(file_ + ": " + (ptr.empty() ? "" : ptr + ": ") + "expected " + expected +
-                      ", got " + got);
-  }
-  void ThrowIfErrors() const {
-    if (!errors_.empty()) throw std::runtime_error(Join(errors_, "\n"));
-  }
+  core::JsonReader& reader() { return r_; }
 
   void Root(const Json& root) {
-    if (!Is(root, "", root.is_object(), "a JSON object at the top level")) return;
+    if (!r_.Is(root, "", root.is_object(), "a JSON object at the top level")) return;
     // joint_order fixes the widths of per-joint scales and default_pose_rad, wherever it is
     if (const auto it = root.find("joint_order"); it != root.end() && it->is_array()) {
       joints_.emplace();
@@ -60,137 +36,76 @@ class ManifestReader {
         if (j.is_string()) joints_->push_back(j.get<std::string>());
       }
     }
-    std::string action;
     if (const auto it = root.find("action"); it != root.end() && it->is_string())
-      action = it->get<std::string>();
-    const bool torque = torque_action_ = action == "torque";
-    using Read = std::function<void(const Json&, const std::string&)>;
-    const std::vector<std::pair<std::string, Read>> fields = {
-        {"robot", String(&m_.robot)},
-        {"gait", String(&m_.gait)},
-        {"backend", Enum(PolicyFileBackendNames(), [this](int) { m_.backend = "onnx"; })},
-        {"file", String(&m_.file)},
-        {"joint_order", [this](auto& v, auto& p) { JointOrder(v, p); }},
-        {"observation", [this](auto& v, auto& p) { Observation(v, p); }},
-        {"clip_observations", Positive(&m_.clip_observations)},
-        {"action",
-         Enum(ActionMeaningNames(), [this](int i) { m_.action = static_cast<ActionMeaning>(i); })},
-        {"action_scale", Positive(&m_.action_scale)},
-        {"clip_actions", Positive(&m_.clip_actions)},
-        {"control_hz", Positive(&m_.control_hz)},
-        {"pd", [this, torque](auto& v, auto& p) { Pd(v, p, torque); }},
-        {"default_pose_rad", [this](auto& v, auto& p) { DefaultPose(v, p); }},
-    };
-    Names keys;
-    for (const auto& f : fields) keys.push_back(f.first);
-    for (const auto& [key, value] : root.items()) {
-      const auto f =
-          std::find_if(fields.begin(), fields.end(), [&](const auto& f) { return f.first == key; });
-      if (f == fields.end())
-        Error(Pointer("", key), "one of the keys " + Join(keys, ", "), "unknown key " + Quote(key));
-      else
-        f->second(value, Pointer("", key));
-    }
-    for (const auto& key : keys) {
-      const bool optional = key == "default_pose_rad" || (key == "pd" && torque);
-      if (!optional && !root.contains(key)) Error(Pointer("", key), Expected(key), "missing key");
-    }
+      torque_action_ = it->get<std::string>() == "torque";
+    core::FieldCollector c(r_);
+    auto custom = [&](const char* key, const std::string& expected, core::ReadFn read,
+                      bool required = true) { c.Custom(key, required, expected, std::move(read)); };
+    custom("robot", "a non-empty string", String(&m_.robot));
+    custom("gait", "a non-empty string", String(&m_.gait));
+    custom("backend", "one of " + QuotedList(PolicyFileBackendNames()), [this](auto& v, auto& p) {
+      if (r_.OneOf(v, p, PolicyFileBackendNames())) m_.backend = "onnx";
+    });
+    custom("file", "a non-empty string", String(&m_.file));
+    custom("joint_order", "an array", [this](auto& v, auto& p) { JointOrder(v, p); });
+    custom("observation", "an array", [this](auto& v, auto& p) { Observation(v, p); });
+    c.Required("clip_observations", m_.clip_observations, Range::Positive());
+    custom("action", "one of " + QuotedList(ActionMeaningNames()), [this](auto& v, auto& p) {
+      if (auto i = r_.OneOf(v, p, ActionMeaningNames())) m_.action = static_cast<ActionMeaning>(*i);
+    });
+    c.Required("action_scale", m_.action_scale, Range::Positive());
+    c.Required("clip_actions", m_.clip_actions, Range::Positive());
+    c.Required("control_hz", m_.control_hz, Range::Positive());
+    custom(
+        "pd", "an object", [this](auto& v, auto& p) { Pd(v, p); }, !torque_action_);
+    custom(
+        "default_pose_rad", "an object", [this](auto& v, auto& p) { DefaultPose(v, p); }, false);
+    r_.Object(root, "", c.fields());
   }
 
  private:
-  static std::string Expected(const std::string& key) {
-    if (key == "joint_order" || key == "observation") return "an array";
-    if (key == "pd") return "an object";
-    if (key == "backend") return "one of " + QuotedList(PolicyFileBackendNames());
-    if (key == "action") return "one of " + QuotedList(ActionMeaningNames());
-    if (key == "robot" || key == "gait" || key == "file") return "a non-empty string";
-    return "number > 0";
-  }
-
-  bool Is(const Json& v, const std::string& ptr, bool ok, const std::string& expected) {
-    if (!ok) Error(ptr, expected, Describe(v));
-    return ok;
-  }
-
-  std::optional<double> Number(const Json& v, const std::string& p, bool positive) {
-    const char* expected = positive ? "number > 0" : "number";
-    if (!Is(v, p, v.is_number() && (!positive || v.get<double>() > 0), expected))
-      return std::nullopt;
-    return v.get<double>();
-  }
-
-  std::function<void(const Json&, const std::string&)> String(std::string* out) {
+  core::ReadFn String(std::string* out) {
     return [this, out](const Json& v, const std::string& p) {
-      if (Is(v, p, v.is_string() && !v.get<std::string>().empty(), "a non-empty string"))
-        *out = v.get<std::string>();
-    };
-  }
-
-  std::function<void(const Json&, const std::string&)> Positive(double* out) {
-    return [this, out](const Json& v, const std::string& p) {
-      if (auto x = Number(v, p, true)) *out = *x;
-    };
-  }
-
-  std::function<void(const Json&, const std::string&)> Enum(const Names& names,
-                                                            std::function<void(int)> set) {
-    return [this, names, set](const Json& v, const std::string& p) {
-      const auto it =
-          v.is_string() ? std::find(names.begin(), names.end(), v.get<std::string>()) : names.end();
-      if (Is(v, p, it != names.end(), "one of " + QuotedList(names)))
-        set(static_cast<int>(it - names.begin()));
+      if (auto s = r_.String(v, p, true)) *out = *s;
     };
   }
 
   void JointOrder(const Json& v, const std::string& p) {
-    if (!Is(v, p, v.is_array() && !v.empty(), "a non-empty array of joint names")) return;
-    for (size_t i = 0; i < v.size(); ++i) {
-      const std::string ep = Pointer(p, std::to_string(i));
-      if (!Is(v[i], ep, v[i].is_string(), "string")) continue;
-      const std::string name = v[i].get<std::string>();
+    if (!r_.Is(v, p, v.is_array() && !v.empty(), "a non-empty array of joint names")) return;
+    r_.Array(v, p, [this](const Json& e, const std::string& ep) {
+      if (!r_.String(e, ep)) return;
+      const std::string name = e.get<std::string>();
       if (std::count(m_.joint_order.begin(), m_.joint_order.end(), name))
-        Error(ep, "a joint name not listed before", "duplicate " + Quote(name));
+        r_.Error(ep, "a joint name not listed before", "duplicate " + Quote(name));
       m_.joint_order.push_back(name);
-    }
+    });
   }
 
   void Observation(const Json& v, const std::string& p) {
-    if (!Is(v, p, v.is_array() && !v.empty(), "a non-empty array of terms")) return;
-    for (size_t i = 0; i < v.size(); ++i) Term(v[i], Pointer(p, std::to_string(i)));
+    if (!r_.Is(v, p, v.is_array() && !v.empty(), "a non-empty array of terms")) return;
+    r_.Array(v, p, [this](const Json& e, const std::string& ep) { Term(e, ep); });
   }
 
+  // The term is read first, wherever it is, since it decides what the scale must be.
   void Term(const Json& v, const std::string& p) {
-    if (!Is(v, p, v.is_object(), "an object {\"term\": ..., \"scale\": ...}")) return;
+    if (!r_.Is(v, p, v.is_object(), "an object {\"term\": ..., \"scale\": ...}")) return;
     ObsTermSpec spec;
-    bool term_ok = false;
-    const auto term = v.find("term");
-    if (term != v.end()) {
-      const Names& names = ObsTermNames();
-      const auto it = term->is_string()
-                          ? std::find(names.begin(), names.end(), term->get<std::string>())
-                          : names.end();
-      term_ok = Is(*term, Pointer(p, "term"), it != names.end(), "one of " + QuotedList(names));
-      if (term_ok) spec.term = static_cast<ObsTerm>(it - names.begin());
-    }
-    for (const auto& [key, value] : v.items()) {
-      if (key == "term") continue;
-      if (key != "scale") {
-        Error(Pointer(p, key), "one of the keys term, scale", "unknown key " + Quote(key));
-      } else if (term_ok) {
-        Scale(value, Pointer(p, key), spec);
-      }
-    }
-    if (term == v.end())
-      Error(Pointer(p, "term"), "one of " + QuotedList(ObsTermNames()), "missing key");
-    if (!v.contains("scale")) {
-      const bool commands = term_ok && spec.term == ObsTerm::kCommands;
-      Error(Pointer(p, "scale"), commands ? "an array of 2 numbers" : "a number or an array",
-            "missing key");
-    }
-    if (term_ok && spec.term == ObsTerm::kPreviousTargets && torque_action_)
-      Error(Pointer(p, "term"), "a term other than \"previous_targets\" with action \"torque\"",
-            Quote("previous_targets"));
-    if (term_ok) m_.observation.push_back(spec);
+    std::optional<size_t> term;
+    if (const auto it = v.find("term"); it != v.end())
+      term = r_.OneOf(*it, Pointer(p, "term"), ObsTermNames());
+    if (term) spec.term = static_cast<ObsTerm>(*term);
+    const bool commands = term && spec.term == ObsTerm::kCommands;
+    core::FieldCollector c(r_);
+    c.Custom("term", true, "one of " + QuotedList(ObsTermNames()), [](auto&, auto&) {});
+    c.Custom("scale", true, commands ? "an array of 2 numbers" : "a number or an array",
+             [&](const Json& s, const std::string& sp) {
+               if (term) Scale(s, sp, spec);
+             });
+    r_.Object(v, p, c.fields());
+    if (term && spec.term == ObsTerm::kPreviousTargets && torque_action_)
+      r_.Error(Pointer(p, "term"), "a term other than \"previous_targets\" with action \"torque\"",
+               Quote("previous_targets"));
+    if (term) m_.observation.push_back(spec);
   }
 
   // One number, or one per component; commands must say both (forward speed, yaw rate).
@@ -208,55 +123,42 @@ class ManifestReader {
                                                      ? std::string("one number per joint")
                                                      : std::to_string(width) + " numbers");
     const bool sized = v.is_array() && (width < 0 || static_cast<int>(v.size()) == width);
-    if (!Is(v, p, sized, expected)) return;
+    if (!r_.Is(v, p, sized, expected)) return;
     spec.scale.clear();
-    for (size_t i = 0; i < v.size(); ++i) {
-      if (auto x = Number(v[i], Pointer(p, std::to_string(i)), false)) spec.scale.push_back(*x);
-    }
+    r_.Array(v, p, [&](const Json& x, const std::string& xp) {
+      if (auto n = r_.Number(x, xp)) spec.scale.push_back(*n);
+    });
     if (spec.scale.size() != v.size()) spec.scale = {1.0};
   }
 
-  void Pd(const Json& v, const std::string& p, bool torque) {
-    if (torque) {
-      Error(p, "no \"pd\" with action \"torque\" (kp = kd = 0)", Describe(v));
+  void Pd(const Json& v, const std::string& p) {
+    if (torque_action_) {
+      r_.Error(p, "no \"pd\" with action \"torque\" (kp = kd = 0)", Describe(v));
       return;
     }
-    if (!Is(v, p, v.is_object(), "an object")) return;
-    const Names keys = {"kp_Nm_per_rad", "kd_Nm_s_per_rad"};
-    for (const auto& [key, value] : v.items()) {
-      const std::string kp = Pointer(p, key);
-      if (key == keys[0] || key == keys[1]) {
-        if (Is(value, kp, value.is_number() && value.get<double>() >= 0, "number >= 0"))
-          (key == keys[0] ? m_.kp_Nm_per_rad : m_.kd_Nm_s_per_rad) = value.get<double>();
-      } else {
-        Error(kp, "one of the keys " + Join(keys, ", "), "unknown key " + Quote(key));
-      }
-    }
-    for (const auto& key : keys) {
-      if (!v.contains(key)) Error(Pointer(p, key), "number >= 0", "missing key");
-    }
+    core::FieldCollector c(r_);
+    c.Required("kp_Nm_per_rad", m_.kp_Nm_per_rad, Range::AtLeast(0));
+    c.Required("kd_Nm_s_per_rad", m_.kd_Nm_s_per_rad, Range::AtLeast(0));
+    r_.Object(v, p, c.fields());
   }
 
   void DefaultPose(const Json& v, const std::string& p) {
-    if (!Is(v, p, v.is_object(), "an object")) return;
-    for (const auto& [joint, value] : v.items()) {
-      const std::string jp = Pointer(p, joint);
+    r_.Map(v, p, [this](const std::string& joint, const Json& value, const std::string& jp) {
       if (joints_ && !std::count(joints_->begin(), joints_->end(), joint)) {
-        Error(jp, "a joint of joint_order (" + Join(*joints_, ", ") + ")", Quote(joint));
-      } else if (auto x = Number(value, jp, false)) {
+        r_.Error(jp, "a joint of joint_order (" + Join(*joints_, ", ") + ")", Quote(joint));
+      } else if (auto x = r_.Number(value, jp)) {
         m_.default_pose_rad[joint] = *x;
       }
-    }
+    });
     for (const auto& joint : joints_.value_or(Names{})) {
-      if (!v.contains(joint)) Error(Pointer(p, joint), "number", "missing key");
+      if (v.is_object() && !v.contains(joint)) r_.Error(Pointer(p, joint), "number", "missing key");
     }
   }
 
   bool torque_action_ = false;
-  std::string file_;
+  core::JsonReader r_;
   PolicyManifest& m_;
   std::optional<Names> joints_;
-  std::vector<std::string> errors_;
 };
 
 }  // namespace
@@ -278,21 +180,21 @@ PolicyManifest ParsePolicyManifest(const std::string& text, const fs::path& file
   Json root;
   std::vector<std::string> duplicates;
   try {
-    root = robots::detail::ParseListingDuplicates(text, &duplicates);
+    root = core::ParseListingDuplicates(text, &duplicates);
   } catch (const nlohmann::json::parse_error& e) {
     throw std::runtime_error(name + ": expected JSON, got a parse error: " + e.what());
   }
   ManifestReader reader(name, m);
-  for (const auto& d : duplicates) reader.Error(d, "a key given once", "a duplicate");
+  for (const auto& d : duplicates) reader.reader().Error(d, "a key given once", "a duplicate");
   reader.Root(root);
-  reader.ThrowIfErrors();
+  reader.reader().ThrowIfErrors();
   m.model_path = (file.parent_path() / m.file).lexically_normal();
   return m;
 }
 
 PolicyManifest LoadPolicyManifest(const fs::path& file) {
   std::string error;
-  const std::string text = robots::detail::ReadText(file, &error);
+  const std::string text = core::ReadText(file.string(), &error);
   if (!error.empty()) throw std::runtime_error(file.string() + ": cannot read (" + error + ")");
   return ParsePolicyManifest(text, file);
 }

@@ -5,11 +5,11 @@
 #include <optional>
 #include <tuple>
 
+#include "harness/core/json_reader.h"
 #include "harness/scenario/scenario_checks.h"
 #include "harness/scenario/scenario_json.h"
 #include "harness/scenario/schema_check.h"
 #include "harness/scenario/sweep.h"
-#include "robots/file_checks.h"
 
 namespace solobench::scenario {
 namespace {
@@ -90,11 +90,11 @@ class Loader {
       Source s{path.string(), fs::absolute(path).parent_path(), {}, "", false, false, {}};
       const int index = static_cast<int>(sources_.size());
       std::string error;
-      const std::string text = robots::detail::ReadText(path, &error);
+      const std::string text = core::ReadText(path.string(), &error);
       if (!error.empty()) return Report(index, s, "", "a readable scenario file", error);
       Names duplicates;
       try {
-        s.doc = robots::detail::ParseListingDuplicates(text, &duplicates);
+        s.doc = core::ParseListingDuplicates(text, &duplicates);
       } catch (const Json::parse_error& e) {
         const std::string what = e.what();  // "[json.exception.parse_error.101] parse error..."
         return Report(index, s, "", "valid JSON", what.substr(what.find(']') + 2));

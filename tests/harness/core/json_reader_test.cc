@@ -20,6 +20,8 @@ struct Shape {
   bool mirrored = false;
   std::vector<Leg> legs;
   Leg spare;
+  std::optional<Leg> extra;
+  std::string gait = "trot";
 };
 
 template <class V>
@@ -37,6 +39,8 @@ void Visit(Shape& s, V& v) {
   v("mirrored", s.mirrored);
   v("legs", s.legs);
   v("spare", s.spare);
+  v("extra", s.extra);
+  v.OneOf("gait", s.gait, {"trot", "leap"});
   v.Skip("comment");
   v.After([&s](JsonReader& r, const std::string& ptr) {
     if (s.lags[0] != 0) r.Error(Pointer(ptr, "lags") + "/0", "0 (the reference)", "not 0");
@@ -58,7 +62,7 @@ TEST(JsonReader, ReadsEveryFieldThroughTheVisitor) {
   Shape s;
   EXPECT_EQ(Read(R"({"comment": "x", "lags": [0, 0.5], "duty": 0.6, "motors": 2, "seed": 7,
                      "mirrored": true, "legs": [{"name": "FL"}, {"name": "FR", "length_m": 0.2}],
-                     "spare": {"name": "HL"}})",
+                     "spare": {"name": "HL"}, "extra": {"name": "HR"}, "gait": "leap"})",
                  &s),
             "read");
   EXPECT_EQ(s.lags, (std::array<double, 2>{0, 0.5}));
@@ -70,12 +74,20 @@ TEST(JsonReader, ReadsEveryFieldThroughTheVisitor) {
   EXPECT_EQ(s.legs[0].length_m, 0.16);  // optional, left out: the default
   EXPECT_EQ(s.legs[1].length_m, 0.2);
   EXPECT_EQ(s.spare.name, "HL");
+  ASSERT_TRUE(s.extra.has_value());
+  EXPECT_EQ(s.extra->name, "HR");
+  EXPECT_EQ(s.gait, "leap");
+  Shape defaults;
+  EXPECT_EQ(Read(R"({"lags": [0, 0.5], "duty": 0.6})", &defaults), "read");
+  EXPECT_FALSE(defaults.extra.has_value());  // optional keys left out keep their defaults
+  EXPECT_EQ(defaults.gait, "trot");
+  EXPECT_EQ(defaults.motors, 1);
 }
 
 TEST(JsonReader, UnknownKeysNameTheAllowedOnes) {
   EXPECT_EQ(Read(R"({"lags": [0, 0.5], "duty": 0.6, "dutty": 1})"),
             "f.json: /dutty: expected one of the keys lags, duty, motors, seed, mirrored, legs, "
-            "spare, comment, got unknown key \"dutty\"");
+            "spare, extra, gait, comment, got unknown key \"dutty\"");
 }
 
 TEST(JsonReader, MissingRequiredKeysSayWhatTheyExpect) {
@@ -87,7 +99,8 @@ TEST(JsonReader, MissingRequiredKeysSayWhatTheyExpect) {
 
 TEST(JsonReader, WrongTypesAndRangesAllAtOnceInFileOrder) {
   EXPECT_EQ(Read(R"({"mirrored": 1, "duty": 0.99, "lags": [0, 1.0], "motors": 1.5,
-                     "seed": -1, "legs": [{"name": 3, "length_m": 0}], "spare": []})"),
+                     "seed": -1, "legs": [{"name": 3, "length_m": 0}], "spare": [],
+                     "extra": {"length_m": -1}, "gait": "gallop"})"),
             "f.json: /mirrored: expected boolean, got 1\n"
             "f.json: /duty: expected number in [0.05, 0.95], got 0.99\n"
             "f.json: /lags/1: expected number in [0, 1), got 1.0\n"
@@ -95,12 +108,15 @@ TEST(JsonReader, WrongTypesAndRangesAllAtOnceInFileOrder) {
             "f.json: /seed: expected integer >= 0, got -1\n"
             "f.json: /legs/0/name: expected string, got 3\n"
             "f.json: /legs/0/length_m: expected number > 0, got 0\n"
-            "f.json: /spare: expected an object, got an array");
+            "f.json: /spare: expected an object, got an array\n"
+            "f.json: /extra/length_m: expected number > 0, got -1\n"
+            "f.json: /extra/name: expected string, got missing key\n"
+            "f.json: /gait: expected one of \"trot\", \"leap\", got string \"gallop\"");
 }
 
 TEST(JsonReader, ArraysOfAFixedSizeAndNumbersThatDoNotFit) {
   EXPECT_EQ(Read(R"({"lags": [0], "duty": 0.5, "motors": 3000000000})"),
-            "f.json: /lags: expected an array of 2 numbers in [0, 1), got an array\n"
+            "f.json: /lags: expected an array of 2 numbers in [0, 1), got an array of 1 item\n"
             "f.json: /motors: expected integer >= 1, got 3000000000");
 }
 
