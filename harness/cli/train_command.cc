@@ -50,14 +50,15 @@ int Train(const TrainCliOptions& o, const GlobalOptions& global, const std::stri
   if (!o.config.empty()) {
     std::ifstream in(o.config);
     if (!in) throw std::runtime_error(o.config + ": cannot read training config");
-    c = train::TrainConfigFromJson(nlohmann::ordered_json::parse(in));
+    c = train::TrainConfigFromJson(nlohmann::ordered_json::parse(in), o.config);
   }
   if (!o.robot.empty()) c.robot = o.robot;
   if (!o.gait.empty()) c.gait = o.gait;
   if (o.seed_set) c.seed = o.seed;
   if (o.iterations >= 0) c.iterations = o.iterations;
   if (o.threads > 0) c.threads = o.threads;
-  c = train::TrainConfigFromJson(train::TrainConfigToJson(c));  // validates the merged config
+  // validates the merged config
+  c = train::TrainConfigFromJson(train::TrainConfigToJson(c), "train config (file and flags)");
   const std::filesystem::path out = o.out.empty()
                                         ? std::filesystem::path("train") / (c.robot + "_" + c.gait)
                                         : std::filesystem::path(o.out);

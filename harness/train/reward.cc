@@ -5,6 +5,9 @@
 #include <stdexcept>
 #include <string>
 
+#include "harness/core/json_reader.h"
+#include "harness/train/train_fields.h"
+
 namespace solobench::train {
 
 nlohmann::ordered_json RewardConfigToJson(const RewardConfig& c) {
@@ -26,35 +29,11 @@ nlohmann::ordered_json RewardConfigToJson(const RewardConfig& c) {
   return j;
 }
 
-RewardConfig RewardConfigFromJson(const nlohmann::ordered_json& j) {
+RewardConfig RewardConfigFromJson(const nlohmann::ordered_json& j, const std::string& file) {
+  core::JsonReader r(file);
   RewardConfig c;
-  if (!j.is_object()) throw std::invalid_argument("train config: reward must be a JSON object");
-  // the keys RewardConfigToJson writes, the optional ones set
-  static const nlohmann::ordered_json known = [] {
-    RewardConfig all;
-    all.w_pair_sync = 1;
-    all.w_support = 1;
-    return RewardConfigToJson(all);
-  }();
-  for (auto it = j.begin(); it != j.end(); ++it)
-    if (!known.contains(it.key()))
-      throw std::invalid_argument("train config: unknown reward key '" + it.key() + "'");
-  c.tracking_sigma = j.value("tracking_sigma", c.tracking_sigma);
-  c.tracking_filter_s = j.value("tracking_filter_s", c.tracking_filter_s);
-  c.w_vx = j.value("w_vx", c.w_vx);
-  c.w_yaw = j.value("w_yaw", c.w_yaw);
-  c.w_slip = j.value("w_slip", c.w_slip);
-  c.w_clearance = j.value("w_clearance", c.w_clearance);
-  c.clearance_target_m = j.value("clearance_target_m", c.clearance_target_m);
-  c.w_action_rate = j.value("w_action_rate", c.w_action_rate);
-  c.w_gait = j.value("w_gait", c.w_gait);
-  c.w_pair_sync = j.value("w_pair_sync", c.w_pair_sync);
-  c.w_support = j.value("w_support", c.w_support);
-  c.support_min_feet = j.value("support_min_feet", c.support_min_feet);
-  if (c.support_min_feet < 1 || c.support_min_feet > 4)
-    throw std::invalid_argument("train config: reward.support_min_feet must be 1–4, not " +
-                                std::to_string(c.support_min_feet));
-  c.alive = j.value("alive", c.alive);
+  core::ReadObject(r, j, "", c);
+  r.ThrowIfErrors<std::invalid_argument>();
   return c;
 }
 

@@ -28,6 +28,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <span>
+#include <string>
 
 #include <nlohmann/json.hpp>
 
@@ -52,9 +53,11 @@ struct RewardConfig {
   double alive = 0.2;
 };
 nlohmann::ordered_json RewardConfigToJson(const RewardConfig& c);
-// Missing keys keep the defaults; unknown keys, and support_min_feet outside 1–4, throw
-// std::invalid_argument naming them.
-RewardConfig RewardConfigFromJson(const nlohmann::ordered_json& j);
+// Reads `j` by the visitor in train_fields.h: missing keys keep the defaults; unknown keys,
+// wrong types and support_min_feet outside 1–4 throw std::invalid_argument, one line
+// "FILE: /pointer: expected ..., got ..." each.
+RewardConfig RewardConfigFromJson(const nlohmann::ordered_json& j,
+                                  const std::string& file = "reward config");
 
 struct RewardTerms {
   double vx = 0, yaw = 0, slip = 0, clearance = 0, action_rate = 0, gait = 0, pair_sync = 0,

@@ -129,10 +129,12 @@ std::vector<std::array<int, 2>> InPhasePairs(Gait gait);
 // {"phase_offset_cycle": [FL, FR, HL, HR], "duty_factor": d, and, when either is non-zero,
 // "turn_phase_shift_cycle_per_radps": [inner front, inner hind]}.
 nlohmann::ordered_json GaitShapeToJson(const GaitShape& shape);
-// Throws std::invalid_argument saying what is wrong: other keys, not four lags, a lag outside
-// [0, 1) cycles, FL's lag not 0, a duty factor outside [0.05, 0.95], or a turn phase shift
-// that is not two values within ±0.5 cycles per rad/s.
-GaitShape GaitShapeFromJson(const nlohmann::ordered_json& j);
+// Reads the object at `ptr` of `file` (by the visitor in train_fields.h); throws
+// std::invalid_argument with a line "FILE: POINTER: expected ..., got ..." for each problem:
+// other keys, not four lags, a lag outside [0, 1) cycles, FL's lag not 0, a duty factor outside
+// [0.05, 0.95], or a turn phase shift that is not two values within ±0.5 cycles per rad/s.
+GaitShape GaitShapeFromJson(const nlohmann::ordered_json& j, const std::string& file = "gait shape",
+                            const std::string& ptr = "");
 
 enum class FootSpace { kJoint, kCartesian };
 const char* ToString(FootSpace space);              // "joint", "cartesian"
@@ -230,6 +232,8 @@ nlohmann::ordered_json TgParamsToJson(const TgPolicyParams& p);
 // Sets the TG parameter that policy files call tg.<name> (a number; not foot_space); throws
 // std::invalid_argument listing the names for any other.
 void SetTgParam(TgParams* tg, const std::string& name, double value);
+// The names SetTgParam takes, in the order policy files write them.
+const std::vector<std::string>& TgParamNames();
 // Throws std::runtime_error naming the field on a malformed file.
 TgPolicyParams TgParamsFromJson(const nlohmann::ordered_json& j);
 void SaveTgPolicy(const TgPolicyParams& p, const std::filesystem::path& file);

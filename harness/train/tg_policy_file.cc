@@ -3,7 +3,9 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "harness/core/json_reader.h"
 #include "harness/train/tg_policy.h"
+#include "harness/train/train_fields.h"
 
 namespace solobench::train {
 
@@ -103,56 +105,34 @@ void SetTgParam(TgParams* tg, const std::string& name, double value) {
       return;
     }
   }
-  std::string names;
-  for (const auto& f : kTgFields) names += names.empty() ? f.name : std::string(", ") + f.name;
-  throw std::invalid_argument("unknown tg parameter '" + name + "' (allowed: " + names + ")");
+  throw std::invalid_argument("unknown tg parameter '" + name +
+                              "' (allowed: " + core::Join(TgParamNames(), ", ") + ")");
 }
 
-constexpr const char* kTurnShiftKey = "turn_phase_shift_cycle_per_radps";
+const std::vector<std::string>& TgParamNames() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> out;
+    for (const auto& f : kTgFields) out.push_back(f.name);
+    return out;
+  }();
+  return names;
+}
 
 nlohmann::ordered_json GaitShapeToJson(const GaitShape& shape) {
   nlohmann::ordered_json j = {{"phase_offset_cycle", shape.phase_offset},
                               {"duty_factor", shape.duty_factor}};
   // Written only when used, so the files made before it keep their text.
   if (shape.turn_phase_shift[0] != 0 || shape.turn_phase_shift[1] != 0)
-    j[kTurnShiftKey] = shape.turn_phase_shift;
+    j["turn_phase_shift_cycle_per_radps"] = shape.turn_phase_shift;
   return j;
 }
 
-GaitShape GaitShapeFromJson(const nlohmann::ordered_json& j) {
-  const size_t keys = j.is_object() && j.contains(kTurnShiftKey) ? 3 : 2;
-  if (!j.is_object() || j.size() != keys || !j.contains("phase_offset_cycle") ||
-      !j.contains("duty_factor") || !j["duty_factor"].is_number())
-    throw std::invalid_argument(std::string("must be an object with phase_offset_cycle and "
-                                            "duty_factor (and optionally ") +
-                                kTurnShiftKey + ")");
+GaitShape GaitShapeFromJson(const nlohmann::ordered_json& j, const std::string& file,
+                            const std::string& ptr) {
+  core::JsonReader r(file);
   GaitShape g;
-  if (keys == 3) {
-    const auto& shift = j[kTurnShiftKey];
-    const std::string what = std::string(kTurnShiftKey) +
-                             " must hold 2 values (inner front, inner hind) within ±0.5 "
-                             "cycles per rad/s";
-    if (!shift.is_array() || shift.size() != 2) throw std::invalid_argument(what);
-    for (size_t i = 0; i < 2; ++i) {
-      if (!shift[i].is_number()) throw std::invalid_argument(what);
-      g.turn_phase_shift[i] = shift[i].get<double>();
-      if (!(std::abs(g.turn_phase_shift[i]) <= 0.5)) throw std::invalid_argument(what);
-    }
-  }
-  const auto& lags = j["phase_offset_cycle"];
-  if (!lags.is_array() || lags.size() != g.phase_offset.size())
-    throw std::invalid_argument("phase_offset_cycle must hold 4 values (FL, FR, HL, HR)");
-  for (size_t k = 0; k < g.phase_offset.size(); ++k) {
-    if (!lags[k].is_number())
-      throw std::invalid_argument("phase_offset_cycle must hold 4 values (FL, FR, HL, HR)");
-    g.phase_offset[k] = lags[k].get<double>();
-    if (!(g.phase_offset[k] >= 0 && g.phase_offset[k] < 1))
-      throw std::invalid_argument("phase_offset_cycle values must be in [0, 1) cycles");
-  }
-  if (g.phase_offset[0] != 0) throw std::invalid_argument("phase_offset_cycle[0] (FL) must be 0");
-  g.duty_factor = j["duty_factor"].get<double>();
-  if (!(g.duty_factor >= 0.05 && g.duty_factor <= 0.95))
-    throw std::invalid_argument("duty_factor must be in [0.05, 0.95]");
+  core::ReadObject(r, j, ptr, g);
+  r.ThrowIfErrors<std::invalid_argument>();
   return g;
 }
 
@@ -190,9 +170,9 @@ TgPolicyParams TgParamsFromJson(const nlohmann::ordered_json& j) {
   p.joint_order = Field<std::vector<std::string>>(j, "joint_order", "");
   if (!j.contains("gait_shape")) throw std::runtime_error("tg policy: missing field gait_shape");
   try {
-    p.shape = GaitShapeFromJson(j["gait_shape"]);
+    p.shape = GaitShapeFromJson(j["gait_shape"], "tg policy", "/gait_shape");
   } catch (const std::invalid_argument& e) {
-    throw std::runtime_error(std::string("tg policy: gait_shape: ") + e.what());
+    throw std::runtime_error(e.what());
   }
   const auto& tg = j.at("tg");
   // Files from before the cartesian foot space have no foot_space: joint space.

@@ -76,7 +76,10 @@ struct TrainConfig {
   std::string init_from;
 };
 nlohmann::ordered_json TrainConfigToJson(const TrainConfig& c);
-// Keys missing from `j` keep the defaults; unknown keys throw std::invalid_argument.
-TrainConfig TrainConfigFromJson(const nlohmann::ordered_json& j);
+// Reads `j` by the visitor in train_fields.h: keys missing from it keep the defaults. Throws
+// std::invalid_argument with one line "FILE: /pointer: expected ..., got ..." per problem
+// (unknown keys, wrong types, values out of range, unknown gait, foot space or tg parameter).
+TrainConfig TrainConfigFromJson(const nlohmann::ordered_json& j,
+                                const std::string& file = "train config");
 
 }  // namespace solobench::train

@@ -139,15 +139,23 @@ TEST(Reward, ConfigRoundTrip) {
 TEST(Reward, ConfigRefusesUnknownKeys) {
   nlohmann::ordered_json j = RewardConfigToJson(RewardConfig{});
   j["w_pair_snyc"] = 1.0;
-  try {
-    RewardConfigFromJson(j);
-    FAIL() << "a misspelt weight was accepted";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("'w_pair_snyc'"), std::string::npos) << e.what();
-  }
-  EXPECT_THROW(RewardConfigFromJson(nlohmann::ordered_json::array()), std::invalid_argument);
+  const auto error_of = [](const nlohmann::ordered_json& bad) {
+    try {
+      RewardConfigFromJson(bad);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("read");
+  };
+  EXPECT_EQ(error_of(j),
+            "reward config: /w_pair_snyc: expected one of the keys tracking_sigma, "
+            "tracking_filter_s, w_vx, w_yaw, w_slip, w_clearance, clearance_target_m, "
+            "w_action_rate, w_gait, alive, w_pair_sync, w_support, support_min_feet, got unknown "
+            "key \"w_pair_snyc\"");
+  EXPECT_EQ(error_of(nlohmann::ordered_json::array()),
+            "reward config: expected an object, got an array");
   nlohmann::ordered_json five = {{"w_support", 1.0}, {"support_min_feet", 5}};
-  EXPECT_THROW(RewardConfigFromJson(five), std::invalid_argument);
+  EXPECT_EQ(error_of(five), "reward config: /support_min_feet: expected integer in [1, 4], got 5");
 }
 
 }  // namespace

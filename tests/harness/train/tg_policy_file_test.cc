@@ -59,18 +59,22 @@ TEST(TgPolicyFile, TurnPhaseShiftIsWrittenOnlyWhenSetAndChecked) {
   const auto j = TgParamsToJson(p);
   ASSERT_TRUE(j["gait_shape"].contains(key));
   EXPECT_EQ(TgParamsFromJson(j).shape.turn_phase_shift, p.shape.turn_phase_shift);
-  for (const nlohmann::ordered_json& bad :
-       {nlohmann::ordered_json{0.1}, nlohmann::ordered_json{0.1, 0.6},
-        nlohmann::ordered_json{0.1, "x"}, nlohmann::ordered_json(0.1)}) {
+  const std::string at = std::string("tg policy: /gait_shape/") + key;
+  const std::string expected = ": expected an array of 2 numbers in [-0.5, 0.5], got ";
+  for (const auto& [bad, line] :
+       {std::pair{nlohmann::ordered_json{0.1}, at + expected + "an array of 1 item"},
+        std::pair{nlohmann::ordered_json{0.1, 0.6},
+                  at + "/1: expected number in [-0.5, 0.5], got 0.6"},
+        std::pair{nlohmann::ordered_json{0.1, "x"},
+                  at + "/1: expected number in [-0.5, 0.5], got string \"x\""},
+        std::pair{nlohmann::ordered_json(0.1), at + expected + "0.1"}}) {
     auto b = j;
     b["gait_shape"][key] = bad;
     try {
       TgParamsFromJson(b);
       ADD_FAILURE() << "accepted " << bad.dump();
     } catch (const std::runtime_error& e) {
-      EXPECT_NE(std::string(e.what()).find(std::string("gait_shape: ") + key + " must hold 2"),
-                std::string::npos)
-          << e.what();
+      EXPECT_EQ(std::string(e.what()), line);
     }
   }
 }
@@ -147,11 +151,13 @@ TEST(TgPolicyFile, ErrorsNameTheField) {
   // The schedule is read as training configs read it (GaitShapeFromJson).
   j = good;
   j["gait_shape"]["phase_offset_cycle"] = {0.0, 0.5, 0.5};
-  EXPECT_NE(message(j).find("gait_shape: phase_offset_cycle must hold 4"), std::string::npos)
-      << message(j);
+  EXPECT_EQ(message(j),
+            "tg policy: /gait_shape/phase_offset_cycle: expected an array of 4 numbers in [0, 1), "
+            "got an array of 3 items");
   j = good;
   j["gait_shape"]["duty_factor"] = 1.5;
-  EXPECT_NE(message(j).find("gait_shape: duty_factor"), std::string::npos) << message(j);
+  EXPECT_EQ(message(j),
+            "tg policy: /gait_shape/duty_factor: expected number in [0.05, 0.95], got 1.5");
   j = good;
   j.erase("gait_shape");
   EXPECT_NE(message(j).find("missing field gait_shape"), std::string::npos) << message(j);

@@ -6,9 +6,22 @@
 #include <fstream>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 
 namespace solobench::train {
 namespace {
+
+using Json = nlohmann::ordered_json;
+
+// The reader's message for `j`, or "read" when it reads.
+std::string ErrorOf(const Json& j, const std::string& file = "train config") {
+  try {
+    TrainConfigFromJson(j, file);
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "read";
+}
 
 TEST(TrainConfig, RoundTripAndUnknownKeys) {
   TrainConfig c;
@@ -20,7 +33,28 @@ TEST(TrainConfig, RoundTripAndUnknownKeys) {
   EXPECT_EQ(TrainConfigToJson(TrainConfigFromJson(j)), j);
   auto bad = j;
   bad["nope"] = 1;
-  EXPECT_THROW(TrainConfigFromJson(bad), std::invalid_argument);
+  EXPECT_EQ(ErrorOf(bad),
+            "train config: /nope: expected one of the keys robot, gait, variant, foot_space, seed, "
+            "iterations, threads, ars, reward, rollout_s, vx_min, vx_max, yaw_min, yaw_max, "
+            "table_i, physics_dt_s, decimation, eval_every, eval_episodes, checkpoint_every, "
+            "obs_min_std, kp_Nm_per_rad, kd_Nm_s_per_rad, feedback_scale_rad, tg_scale, eval_s, "
+            "tg_init, gait_shape, init_from, feedback_bias, got unknown key \"nope\"");
+}
+
+// Every problem at once, each with the file and the JSON pointer, in file order.
+TEST(TrainConfig, ErrorsNameTheFileAndPointerAllAtOnce) {
+  const Json j = {{"iterations", 1.5},
+                  {"ars", {{"num_directions", 4}, {"top_directions", 6}, {"step", 0.1}}},
+                  {"reward", {{"w_vx", "1"}}},
+                  {"threads", true}};
+  EXPECT_EQ(ErrorOf(j, "cfg.json"),
+            "cfg.json: /iterations: expected integer >= 0, got 1.5\n"
+            "cfg.json: /ars/step: expected one of the keys method, num_directions, "
+            "top_directions, step_size, noise_std, got unknown key \"step\"\n"
+            "cfg.json: /ars/top_directions: expected integer in [1, num_directions] (4), got 6\n"
+            "cfg.json: /reward/w_vx: expected number, got string \"1\"\n"
+            "cfg.json: /threads: expected integer, got boolean true");
+  EXPECT_EQ(ErrorOf(Json::array()), "train config: expected an object, got an array");
 }
 
 TEST(TrainConfig, MissingKeysKeepTheDefaults) {
@@ -33,13 +67,8 @@ TEST(TrainConfig, MissingKeysKeepTheDefaults) {
 TEST(TrainConfig, TgScaleMustHoldOneValuePerTgParameter) {
   auto j = TrainConfigToJson(TrainConfig{});
   j["tg_scale"] = {3.0, 0.6, 0.9, 0.9, 0.9, 0.6};
-  try {
-    TrainConfigFromJson(j);
-    FAIL() << "accepted 6 scales";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("tg_scale must hold 11 values, got 6"), std::string::npos)
-        << e.what();
-  }
+  EXPECT_EQ(ErrorOf(j),
+            "train config: /tg_scale: expected an array of 11 numbers, got an array of 6 items");
 }
 
 TEST(TrainConfig, FootSpaceDefaultsToJointAndRoundTrips) {
@@ -48,15 +77,20 @@ TEST(TrainConfig, FootSpaceDefaultsToJointAndRoundTrips) {
 }
 
 TEST(TrainConfig, BadValuesAreRejected) {
-  for (const auto& [key, value] : {std::pair<const char*, nlohmann::ordered_json>{"gait", "gallop"},
-                                   {"rollout_s", 0.0},
-                                   {"iterations", -1},
-                                   {"eval_every", 0},
-                                   {"robot", 5},
-                                   {"foot_space", "polar"}}) {
+  const std::string f = "train config: ";
+  for (const auto& [key, value, line] :
+       {std::tuple<const char*, Json, std::string>{
+            "gait", "gallop",
+            f + "/gait: expected one of \"trot\", \"leap\", \"crawl\", got string \"gallop\""},
+        {"rollout_s", 0.0, f + "/rollout_s: expected number > 0, got 0.0"},
+        {"iterations", -1, f + "/iterations: expected integer >= 0, got -1"},
+        {"eval_every", 0, f + "/eval_every: expected integer >= 1, got 0"},
+        {"robot", 5, f + "/robot: expected string, got 5"},
+        {"foot_space", "polar",
+         f + "/foot_space: expected one of \"joint\", \"cartesian\", got string \"polar\""}}) {
     auto j = TrainConfigToJson(TrainConfig{});
     j[key] = value;
-    EXPECT_ANY_THROW(TrainConfigFromJson(j)) << key;
+    EXPECT_EQ(ErrorOf(j), line) << key;
   }
 }
 
@@ -70,16 +104,14 @@ TEST(TrainConfig, TgInitRoundTripsAndNamesTheParameters) {
   EXPECT_EQ(TrainConfigFromJson(j).tg_init, c.tg_init);
   auto bad = j;
   bad["tg_init"] = {{"turn_per_rad", 0.2}};
-  try {
-    TrainConfigFromJson(bad);
-    FAIL() << "no error for an unknown tg_init name";
-  } catch (const std::invalid_argument& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find("turn_per_rad'"), std::string::npos) << what;
-    EXPECT_NE(what.find("turn_per_radps"), std::string::npos) << what;
-  }
+  EXPECT_EQ(ErrorOf(bad),
+            "train config: /tg_init/turn_per_rad: expected one of the tg parameters frequency_hz, "
+            "stride_rad, stride_per_mps, lift_rad, turn_per_radps, waist_rad, crouch_rad, "
+            "heading_gain, speed_kp, speed_ki, waist_twist_per_radps, odometry_scale, "
+            "stride_per_turn_radps, stance_hold, step_m, step_gain, lift_m, turn_gain, crouch_m, "
+            "level_gain, got unknown key \"turn_per_rad\"");
   bad["tg_init"] = {{"lift_m", "high"}};
-  EXPECT_THROW(TrainConfigFromJson(bad), std::invalid_argument);
+  EXPECT_EQ(ErrorOf(bad), "train config: /tg_init/lift_m: expected number, got string \"high\"");
 }
 
 TEST(TrainConfig, EvalLengthIsWrittenOnlyWhenSet) {
@@ -89,7 +121,7 @@ TEST(TrainConfig, EvalLengthIsWrittenOnlyWhenSet) {
   EXPECT_EQ(TrainConfigFromJson(TrainConfigToJson(c)).eval_s, 15.0);
   auto bad = TrainConfigToJson(c);
   bad["eval_s"] = -1.0;
-  EXPECT_THROW(TrainConfigFromJson(bad), std::invalid_argument);
+  EXPECT_EQ(ErrorOf(bad), "train config: /eval_s: expected number >= 0, got -1.0");
 }
 
 TEST(TrainConfig, InitFromIsWrittenOnlyWhenSet) {
@@ -99,9 +131,10 @@ TEST(TrainConfig, InitFromIsWrittenOnlyWhenSet) {
   EXPECT_EQ(TrainConfigFromJson(TrainConfigToJson(c)).init_from, c.init_from);
   auto bad = TrainConfigToJson(c);
   bad["init_from"] = "";
-  EXPECT_THROW(TrainConfigFromJson(bad), std::invalid_argument);
+  EXPECT_EQ(ErrorOf(bad),
+            "train config: /init_from: expected a checkpoint.json path, got string \"\"");
   bad["init_from"] = 3;
-  EXPECT_THROW(TrainConfigFromJson(bad), std::invalid_argument);
+  EXPECT_EQ(ErrorOf(bad), "train config: /init_from: expected a checkpoint.json path, got 3");
 }
 
 TEST(TrainConfig, FeedbackBiasIsWrittenOnlyWhenSet) {
@@ -113,7 +146,7 @@ TEST(TrainConfig, FeedbackBiasIsWrittenOnlyWhenSet) {
   EXPECT_TRUE(TrainConfigFromJson(j).feedback_bias);
   auto bad = j;
   bad["feedback_bias"] = 1;
-  EXPECT_THROW(TrainConfigFromJson(bad), std::invalid_argument);
+  EXPECT_EQ(ErrorOf(bad), "train config: /feedback_bias: expected boolean, got 1");
 }
 
 TEST(TrainConfig, GaitShapeRoundTripsAndIsChecked) {
@@ -125,23 +158,24 @@ TEST(TrainConfig, GaitShapeRoundTripsAndIsChecked) {
   ASSERT_TRUE(back.gait_shape.has_value());
   EXPECT_EQ(back.gait_shape->phase_offset, c.gait_shape->phase_offset);
   EXPECT_EQ(back.gait_shape->duty_factor, 0.55);
-  const auto rejects = [&](const nlohmann::ordered_json& shape, const std::string& needle) {
+  const auto rejects = [&](const Json& shape, const std::string& line) {
     auto bad = j;
     bad["gait_shape"] = shape;
-    try {
-      TrainConfigFromJson(bad);
-      ADD_FAILURE() << "no error for " << shape.dump();
-    } catch (const std::invalid_argument& e) {
-      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
-    }
+    EXPECT_EQ(ErrorOf(bad), "train config: /gait_shape/" + line) << shape.dump();
   };
-  rejects({{"phase_offset_cycle", {0.0, 0.0, 0.6}}, {"duty_factor", 0.6}}, "4 values");
-  rejects({{"phase_offset_cycle", {0.0, 0.0, 1.0, 0.5}}, {"duty_factor", 0.6}}, "[0, 1)");
-  rejects({{"phase_offset_cycle", {0.1, 0.0, 0.5, 0.5}}, {"duty_factor", 0.6}}, "(FL) must be 0");
-  rejects({{"phase_offset_cycle", {0.0, 0.0, 0.5, 0.5}}, {"duty_factor", 1.0}}, "duty_factor");
-  rejects({{"phase_offset_cycle", {0.0, 0.0, 0.5, 0.5}}}, "phase_offset_cycle and duty_factor");
+  rejects({{"phase_offset_cycle", {0.0, 0.0, 0.6}}, {"duty_factor", 0.6}},
+          "phase_offset_cycle: expected an array of 4 numbers in [0, 1), got an array of 3 items");
+  rejects({{"phase_offset_cycle", {0.0, 0.0, 1.0, 0.5}}, {"duty_factor", 0.6}},
+          "phase_offset_cycle/2: expected number in [0, 1), got 1.0");
+  rejects({{"phase_offset_cycle", {0.1, 0.0, 0.5, 0.5}}, {"duty_factor", 0.6}},
+          "phase_offset_cycle/0: expected 0 (FL is the reference), got 0.1");
+  rejects({{"phase_offset_cycle", {0.0, 0.0, 0.5, 0.5}}, {"duty_factor", 1.0}},
+          "duty_factor: expected number in [0.05, 0.95], got 1.0");
+  rejects({{"phase_offset_cycle", {0.0, 0.0, 0.5, 0.5}}},
+          "duty_factor: expected number in [0.05, 0.95], got missing key");
   rejects({{"phase_offset_cycle", {0.0, 0.0, 0.5, 0.5}}, {"duty_factor", 0.6}, {"duty", 0.6}},
-          "phase_offset_cycle and duty_factor");
+          "duty: expected one of the keys phase_offset_cycle, duty_factor, "
+          "turn_phase_shift_cycle_per_radps, got unknown key \"duty\"");
 }
 
 // Each shipped policy's config.json is the configuration that made it (its provenance holds the
@@ -165,7 +199,8 @@ TEST(TrainConfig, ShippedConfigsMadeTheirPoliciesAndKeepTheirParents) {
         const nlohmann::ordered_json config = read(root / dir / "config.json");
         const nlohmann::ordered_json provenance = read(root / dir / "policy.json").at("provenance");
         EXPECT_EQ(provenance.at("config"), config);
-        const TrainConfig c = TrainConfigFromJson(config);
+        const TrainConfig c = TrainConfigFromJson(config, (dir / "config.json").string());
+        EXPECT_EQ(TrainConfigToJson(c), config);  // every value read as written
         if (c.init_from.empty()) {
           EXPECT_FALSE(fs::exists(root / dir / "base")) << "a base/ that nothing starts from";
           break;
