@@ -5,6 +5,9 @@
 // every key is optional (missing keeps the default) except where Required says otherwise.
 #pragma once
 
+#include <algorithm>
+#include <string>
+
 #include "harness/core/json_reader.h"
 #include "harness/train/ars.h"
 #include "harness/train/reward.h"
