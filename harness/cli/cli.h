@@ -22,6 +22,7 @@ void AddValidateCommand(CLI::App& app, const GlobalOptions& global, int& exit_co
 void AddPolicyCommand(CLI::App& app, const GlobalOptions& global, int& exit_code);
 void AddRenderCommand(CLI::App& app, const GlobalOptions& global, int& exit_code);
 void AddTrainCommand(CLI::App& app, const GlobalOptions& global, int& exit_code);
+void AddSchemaCommand(CLI::App& app, const GlobalOptions& global, int& exit_code);
 
 // Entry point: parses, runs, and turns exceptions into a message and exit code 2.
 int Main(int argc, char** argv);
