@@ -155,7 +155,16 @@ class Generator {
     };
     if (const auto ref = node.find("$ref"); ref != node.end()) {
       const std::string target = ref->get<std::string>();
-      merge(Shared(target) ? Node{Json::object(), target} : Flatten(Target(target)));
+      if (Shared(target)) {
+        // a use without its own description or default shows the type's
+        Node use{Json::object(), target};
+        for (const char* key : {"description", "default"}) {
+          if (Target(target).contains(key)) use.json[key] = Target(target)[key];
+        }
+        merge(use);
+      } else {
+        merge(Flatten(Target(target)));
+      }
     }
     if (const auto all = node.find("allOf"); all != node.end() && all->is_array()) {
       for (const auto& member : *all) merge(Flatten(member));
@@ -177,13 +186,13 @@ class Generator {
     } else if (const auto values = j.find("enum"); values != j.end()) {
       std::set<std::string> seen;
       for (const auto& v : *values) {
-        const std::string t = v.is_string()                   ? "string"
-                              : v.is_number_integer()         ? "integer"
-                              : v.is_number()                 ? "number"
-                              : v.is_boolean()                ? "boolean"
-                              : v.is_null()                   ? "null"
-                              : v.is_array()                  ? "array"
-                                                              : "object";
+        const std::string t = v.is_string()           ? "string"
+                              : v.is_number_integer() ? "integer"
+                              : v.is_number()         ? "number"
+                              : v.is_boolean()        ? "boolean"
+                              : v.is_null()           ? "null"
+                              : v.is_array()          ? "array"
+                                                      : "object";
         if (seen.insert(t).second) types.push_back(t);
       }
     } else if (j.contains("properties")) {
