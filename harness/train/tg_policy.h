@@ -1,75 +1,26 @@
 // The "tg" policy backend: a Policies-Modulating-Trajectory-Generators (Iscen et al. 2018)
-// controller, the project's own trained policy type.
+// controller, the project's own trained policy type. docs/policies.md explains it in full.
 //
-//   phase    one global phase φ ∈ [0, 1) advancing at f = frequency_hz + Δf; leg k runs at
-//            φ_k = φ − phase_offset[k], so it lags FL by phase_offset[k] cycles, and the inner
-//            legs of a turn by the turn phase shift on top (GaitShape::LagOf)
-//   TG       per leg, joint offsets around the default pose: stance (φ_k < duty) sweeps HFE from
-//            −A to +A (foot front to back) as −A·cos(π s); swing sweeps it back as +A·cos(π s)
-//            and bends the knee by lift·sin(π s) (HFE follows by half, so the foot rises under
-//            the hip). A = stride_rad + stride_per_mps·vx_cmd + ΔA, minus/plus the turn term
-//            (turn_per_radps·yaw_cmd + Δturn) on the left/right legs, plus
-//            stride_per_turn_radps·|yaw_cmd| on all of them. crouch_rad bends every knee
-//            the same way (crawl's lowered base). stance_hold keeps stance feet at their
-//            mid-stance height (TgParams). The waist (solo9) gets waist_rad·sin(2π φ).
-//   feedback u = M · clip((x − mean) / std, ±5) + b, x = actor observation (base quaternion xyzw 4,
-//            commands vx and yaw rate 2, q − q_default, dq, previous joint targets − q_default;
-//            REFERENCE.md §2: 30 / 33 / 42 values) followed by the TG phase (sin 2πφ, cos 2πφ).
-//            u's first n entries (clipped ±1, times feedback_scale_rad) are added to the joint
-//            targets; the last four modulate the TG: Δf, ΔA, Δlift, Δturn (clipped ±1 times
-//            the modulation scales). The bias b (optional; none in files without it) holds
-//            constant offsets: the normalized inputs have zero mean, so without it the feedback
-//            cannot move a joint's mean target (a bound's feet gathered under a heavy body).
-//   heading  the TG keeps a heading target, integrating the yaw-rate command from the heading
-//            the episode started with; the heading error e (from the base quaternion, clipped
-//            to ±kMaxHeadingErrorRad, the target dragged along beyond that so it cannot wind up)
-//            makes the turn signal w = yaw_cmd + heading_gain·e (rad/s). The mean yaw rate then
-//            follows the command, which an open-loop stride split cannot do under Table I
-//            randomization. The stride split is turn_per_radps·w.
-//   speed    leg odometry: the base's forward speed estimated from the TG-stance feet's
-//            velocities relative to the root (forward kinematics of q and dq, assuming the
-//            feet do not slip) times odometry_scale (< 1: what slip on Table I's friction
-//            range takes away, calibrated by training), low-passed with kSpeedFilterS. The
-//            stride gets
-//            speed_kp·(vx_cmd − v̂) plus an integral (speed_ki, clipped ±kMaxSpeedIntegralRad).
-//   waist    solo9's waist twists by waist_twist_per_radps·w: rolling the front and rear halves
-//            apart tilts the legs' swing planes the opposite ways, so the front feet push
-//            sideways against the hind feet and the body yaws (how a waist about x turns a robot
-//            whose legs only swing fore and aft); plus waist_rad·sin(2πφ).
-//   output   q_target = q_default + TG + feedback, tracked by PD (kp, kd) with no feed-forward.
-// Foot space "cartesian" (tg.foot_space; files without it are "joint", as above) replaces the
-// joint sinusoids by foot paths in each leg's hip frame H (see leg_kinematics.h), solved to joint
-// angles by inverse kinematics from the default pose:
-//   stance   the foot moves in a straight line at the default height, at constant speed, from
-//            +d/2 to −d/2, d = step_gain · T_stance · (v − w·r_y, w·r_x) + (step_m, 0) with
-//            v the commanded speed (plus the speed loop, here in m/s), w the turn signal and
-//            (r_x, r_y) the foot's default position in the root frame: the displacement a
-//            planted foot has when the body moves at (v, w) (turn_gain scales the w terms).
-//            A constant foot speed keeps stance feet planted where a cosine sweep makes them
-//            slide, and the constant height keeps them loaded.
-//   swing    back to +d/2 along a cycloid (no fore-aft speed at lift-off and touchdown), raised
-//            by lift_m · sin(πs): the foot still comes down at touchdown, so a body a few mm
-//            high or low shifts the touchdown little (open loop, solo12 trot, 16 episodes under
-//            Table I: trot recognised in 20 % with a (1 − cos 2πs)/2 lift, 44 % with sin(πs)).
-//   crouch_m lifts every foot towards its hip (crawl's lowered base).
-//   level    the base's roll and pitch (from its quaternion) raise leg k by Δh_k over an
-//            upright base; its stance foot is lifted by level_gain·Δh_k, which pushes the low
-//            side up and lets the high side down. Less roll about the support diagonal puts the
-//            swing feet down on schedule (open loop on solo12 trot under Table I, 16 episodes:
-//            trot recognised in 88 % at gain 0.25 against 56 % at 0; a rate term, and swing
-//            feet reaching down by Δh_k, both cost survival).
-// A leg without HAA cannot follow the sideways part; solo12's can, so it turns with its HAA.
-// Without HAA (solo8, solo9) the planted feet cannot turn the robot at all, since its front and
-// hind feet would have to move sideways; those legs also get the joint-space stride split
-// (turn_per_radps·w on HFE, as above), which turns the robot by letting the feet slide.
-// Heading, odometry and the phase use only the actor observation (quaternion, q, dq) and the
-// policy's own state, so the policy stays deployable on the real robot's sensors.
+// Contract: each control step, Act maps the observed state and the velocity command to joint
+// position targets q* = q_default + TG + feedback, tracked by PD (the file's kp, kd; no
+// feed-forward). The TG makes per-leg joint offsets from one phase oscillator (frequency_hz,
+// each leg lagging FL by its GaitShape lag, in cycles): joint-space sinusoids, or
+// (foot_space "cartesian") foot paths in each leg's hip frame H solved by inverse kinematics.
+// A heading loop (the yaw-rate command integrated into a heading target) makes the turn signal
+// w, rad/s; leg odometry (stance feet's velocities under the root) closes a forward-speed loop.
+// The linear feedback u = M · clip((x − mean) / std, ±5) + b reads x = the actor observation
+// (base quaternion xyzw, commands vx m/s and yaw rate rad/s, q − q_default rad, dq rad/s,
+// previous targets − q_default rad: 30 / 33 / 42 values), then sin and cos of 2π·phase; its
+// first n outputs, clipped ±1 and times feedback_scale_rad, add to the joint targets, the last
+// four (clipped ±1, times ModulationScales) modulate frequency, stride, lift and turn. Frames:
+// W world (z up), R root link, H hip frame of a leg; SI units, angles in rad, phases in cycles.
+// It reads only what the actor observation and its own state hold, so it needs no state a real
+// robot lacks.
 //
 // Parameter file (JSON): {"format": "solobench-tg-policy", "robot", "gait", "joint_order",
-// "tg": {...}, "modulation": {...}, "feedback": {"rows", "cols", "matrix" (row-major), and
-// "bias" (rows values) where there is one},
-// "normalizer": {"mean", "std"}, "pd": {"kp_Nm_per_rad", "kd_Nm_s_per_rad"},
-// "feedback_scale_rad", "provenance": {...}}.
+// "gait_shape", "tg": {...}, "modulation": {...}, "feedback": {"rows", "cols", "matrix"
+// (row-major), and "bias" (rows values) where there is one}, "normalizer": {"mean", "std"},
+// "pd": {"kp_Nm_per_rad", "kd_Nm_s_per_rad"}, "feedback_scale_rad", "provenance": {...}}.
 #pragma once
 
 #include <Eigen/Core>
