@@ -244,8 +244,10 @@ class Generator {
   }
 
   // What the node allows beyond its type: title, enum, bounds, sizes, pattern, and the same
-  // for the items of an array.
-  std::string Allowed(const Node& node) const {
+  // for the items of an array ("each item: ...", its parts joined by commas, last).
+  std::string Allowed(const Node& node) const { return Join(AllowedParts(node), "; "); }
+
+  Names AllowedParts(const Node& node) const {
     const Json& j = node.json;
     Names parts;
     if (const std::string title = Str(j, "title"); !title.empty()) parts.push_back(title);
@@ -269,10 +271,12 @@ class Generator {
     if (const auto items = j.find("items"); items != j.end() && items->is_object()) {
       const Node item = Flatten(*items);
       if (item.shared.empty() && !item.json.contains("properties")) {
-        if (const std::string a = Allowed(item); !a.empty()) parts.push_back("each: " + a);
+        if (const Names each = AllowedParts(item); !each.empty()) {
+          parts.push_back("each item: " + Join(each, ", "));
+        }
       }
     }
-    return Join(parts, "; ");
+    return parts;
   }
 
   // The node's description, and that of scalar items, which have no row of their own.

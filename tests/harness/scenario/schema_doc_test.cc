@@ -124,7 +124,7 @@ TEST(SchemaDocTest, TopLevelTableWithRequiredAndConditionalKeys) {
       Contains(page, "| `/mode` | string |  | one of `\"a\"`, `\"b\"` | `\"a\"` | Which way. |\n"));
   EXPECT_TRUE(
       Contains(page,
-               "| `/tags` | array of string |  | no duplicates; each: pattern `^[a-z]+$` |  "
+               "| `/tags` | array of string |  | no duplicates; each item: pattern `^[a-z]+$` |  "
                "| Labels. Each item: A tag. |\n"));
 }
 
