@@ -2,16 +2,13 @@
 
 #include <iostream>
 
-#include "harness/policy/onnx_policy.h"
-#include "harness/train/tg_policy.h"
+#include "harness/policy/backends.h"
 #include "robots/robot_spec.h"
 
 namespace solobench::cli {
 
 int Main(int argc, char** argv) {
-  // policy backends beyond the built-in stand-ins
-  policy::RegisterOnnxBackend();
-  train::RegisterTgBackend();
+  policy::RegisterBackends();
   CLI::App app{
       "solobench: headless evaluation harness for solo8 / solo9 / solo12 locomotion in Bullet"};
   app.require_subcommand(1);

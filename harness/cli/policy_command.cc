@@ -15,7 +15,7 @@
 
 #include "harness/cli/cli.h"
 #include "harness/policy/onnx_policy.h"
-#include "harness/train/tg_policy.h"
+#include "harness/policy/tg_policy.h"
 #include "reports/text_table.h"
 
 namespace solobench::cli {
@@ -56,13 +56,13 @@ std::string ScaleText(const std::vector<double>& scale) {
 
 // The tg policy in `file` when it is one rather than an ONNX manifest (both are JSON): the
 // file is parsed once and read from that parse.
-std::optional<train::TgPolicyParams> TgPolicyIn(const fs::path& file) {
+std::optional<policy::TgPolicyParams> TgPolicyIn(const fs::path& file) {
   if (file.extension() != ".json") return std::nullopt;
   std::ifstream in(file);
   const auto j = nlohmann::ordered_json::parse(in, nullptr, false);
   if (!j.is_object() || j.value("format", "") != "solobench-tg-policy") return std::nullopt;
   try {
-    return train::TgParamsFromJson(j);
+    return policy::TgParamsFromJson(j);
   } catch (const std::exception& e) {
     throw std::runtime_error(file.string() + ": " + e.what());
   }
@@ -73,12 +73,12 @@ std::string Range(int begin, int count) {
                     : std::to_string(begin) + "-" + std::to_string(begin + count - 1);
 }
 
-void PrintTgInfo(const fs::path& file, const train::TgPolicyParams& p) {
+void PrintTgInfo(const fs::path& file, const policy::TgPolicyParams& p) {
   const int n = static_cast<int>(p.joint_order.size());
-  const auto j = train::TgParamsToJson(p);
+  const auto j = policy::TgParamsToJson(p);
   std::cout << "tg policy: " << file.string() << "\n"
-            << "robot " << p.robot << ", gait " << train::ToString(p.gait) << ", foot space "
-            << train::ToString(p.tg.foot_space) << ", " << n << " joints\n"
+            << "robot " << p.robot << ", gait " << policy::ToString(p.gait) << ", foot space "
+            << policy::ToString(p.tg.foot_space) << ", " << n << " joints\n"
             << "schedule: lag behind FL (cycles) FL " << Fmt("%g", p.shape.phase_offset[0])
             << ", FR " << Fmt("%g", p.shape.phase_offset[1]) << ", HL "
             << Fmt("%g", p.shape.phase_offset[2]) << ", HR " << Fmt("%g", p.shape.phase_offset[3])
@@ -107,7 +107,7 @@ void PrintTgInfo(const fs::path& file, const train::TgPolicyParams& p) {
     scales += (scales.empty() ? "" : ", ") + name + " " + Fmt("%g", value.get<double>());
   std::cout << "\noutputs (each clipped to ±1): " << Range(0, n)
             << " joint target offsets in joint order, times " << Fmt("%g", p.feedback_scale_rad)
-            << " rad; " << Range(n, train::kNumModulations)
+            << " rad; " << Range(n, policy::kNumModulations)
             << " TG modulations Δf, Δstride, Δlift, Δturn, times their scales (" << scales << ")\n"
             << "joint order: ";
   for (int i = 0; i < n; ++i) std::cout << (i ? ", " : "") << p.joint_order[i];
@@ -219,7 +219,7 @@ void PrintEval(const fs::path& file, const fs::path& obs_file) {
   const nlohmann::json rows = ReadObservations(obs_file);
   if (const auto tg = TgPolicyIn(file)) {
     for (size_t r = 0; r < rows.size(); ++r)
-      PrintVector(train::FeedbackOutputs(*tg, Row(rows, r, tg->num_inputs(), obs_file)));
+      PrintVector(policy::FeedbackOutputs(*tg, Row(rows, r, tg->num_inputs(), obs_file)));
     return;
   }
   const Loaded l = Load(file, static_cast<int>(rows[0].size()));

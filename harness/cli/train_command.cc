@@ -32,10 +32,10 @@ struct TrainCliOptions {
 };
 
 int Evaluate(const TrainCliOptions& o, const GlobalOptions& global) {
-  const train::TgPolicyParams p = train::LoadTgPolicy(o.evaluate);
+  const policy::TgPolicyParams p = policy::LoadTgPolicy(o.evaluate);
   const sim::RobotModel model = sim::LoadRobotModel(global.robots_dir, p.robot);
   const uint64_t seed = o.seed_set ? o.seed : 12345;
-  std::cout << "evaluating " << o.evaluate << " (" << p.robot << " " << train::ToString(p.gait)
+  std::cout << "evaluating " << o.evaluate << " (" << p.robot << " " << policy::ToString(p.gait)
             << "): " << o.episodes << " episodes of " << o.duration_s
             << " s per command, flat ground, Table I randomization, seed " << seed << "\n";
   for (const auto& [vx, yaw] : {std::pair{0.6, -0.4}, std::pair{0.6, 0.0}}) {

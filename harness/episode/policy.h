@@ -1,9 +1,8 @@
 // Policies: backends registered by name, each making a per-episode state and mapping the
 // observed state and the command to joint commands at the control rate.
 //
-// Backends here: "pd_hold" (hold the default pose with the robot's standing gains) and
-// "replay" (play back recorded joint targets, for tests). Trained and ONNX policies register
-// the same way.
+// This is the interface and the registry; the backends themselves (pd_hold, replay, onnx, tg)
+// live together in harness/policy (backends.h), which registers them.
 #pragma once
 
 #include <functional>
@@ -47,7 +46,7 @@ class Policy {
 using PolicyFactory =
     std::function<std::unique_ptr<Policy>(const PolicySpec&, const sim::RobotModel&)>;
 
-// Registers a backend; the built-in ones are registered on first use of MakePolicy.
+// Registers a backend (policy::RegisterBackends registers the project's).
 void RegisterPolicyBackend(const std::string& name, PolicyFactory factory);
 std::vector<std::string> PolicyBackendNames();
 // Throws std::invalid_argument listing the registered backends for an unknown name.

@@ -6,7 +6,8 @@ endif()
 find_package(SQLite3 REQUIRED)
 add_library(solobench_run ${RUN_SOURCES})
 target_include_directories(solobench_run PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(solobench_run PUBLIC solobench_episode solobench_reports SQLite::SQLite3
+target_link_libraries(solobench_run PUBLIC solobench_policy solobench_episode solobench_reports
+                                      SQLite::SQLite3
                                       Threads::Threads)
 if(TARGET solobench_scenario)
   target_link_libraries(solobench_run PUBLIC solobench_scenario)

@@ -1,5 +1,6 @@
 #include "harness/run/executor.h"
 
+#include "harness/policy/backends.h"
 #include "reports/trajectory_csv.h"
 
 #include <chrono>
@@ -56,6 +57,7 @@ void RunResources::Load(const EpisodeJob& job, const std::filesystem::path& robo
 
 RunResources LoadResources(const std::vector<EpisodeJob>& jobs,
                            const std::filesystem::path& robots_dir) {
+  policy::RegisterBackends();
   RunResources r;
   for (const auto& job : jobs) r.Load(job, robots_dir);
   return r;

@@ -1,5 +1,7 @@
 #include "harness/run/plan.h"
 
+#include "harness/policy/backends.h"
+
 #include <set>
 #include <sstream>
 
@@ -108,6 +110,7 @@ class ScenarioPlanner {
 }  // namespace
 
 Plan MakePlan(const std::vector<fs::path>& files, const PlanOptions& options) {
+  policy::RegisterBackends();
   Plan plan;
   for (const fs::path& file : files) {
     std::vector<std::string> lines;

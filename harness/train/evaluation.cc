@@ -13,10 +13,10 @@
 
 namespace solobench::train {
 
-EvaluationSummary Evaluate(const sim::RobotModel& model, const TgPolicyParams& params,
+EvaluationSummary Evaluate(const sim::RobotModel& model, const policy::TgPolicyParams& params,
                            double vx_cmd, double yaw_cmd, int episodes, uint64_t seed,
                            double duration_s, int threads) {
-  const TgPolicy policy(params, model);
+  const policy::TgPolicy policy(params, model);
   episode::EpisodeSpec spec;
   spec.sim.terrain.kind = sim::TerrainKind::kFlat;
   spec.sim.randomization = sim::RandomizationSpec::PaperTableI();
@@ -24,7 +24,7 @@ EvaluationSummary Evaluate(const sim::RobotModel& model, const TgPolicyParams& p
   spec.commands.vx_m_s = vx_cmd;
   spec.commands.yaw_rate_rad_s = yaw_cmd;
   spec.duration_s = duration_s;
-  spec.metrics.expected_gait = ToString(params.gait);
+  spec.metrics.expected_gait = policy::ToString(params.gait);
   std::vector<std::map<std::string, double>> m(episodes);
   std::vector<bool> survived(episodes);
   ParallelFor(episodes, threads, [&](int e) {

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "harness/policy/tg_policy.h"
 #include "harness/sim/robot_model.h"
-#include "harness/train/tg_policy.h"
 
 namespace solobench::train {
 
@@ -29,7 +29,7 @@ struct EvaluationSummary {
   std::vector<std::array<double, 7>> patterns;
   std::string majority_gait;
 };
-EvaluationSummary Evaluate(const sim::RobotModel& model, const TgPolicyParams& params,
+EvaluationSummary Evaluate(const sim::RobotModel& model, const policy::TgPolicyParams& params,
                            double vx_cmd, double yaw_cmd, int episodes, uint64_t seed,
                            double duration_s, int threads);
 void PrintEvaluation(const EvaluationSummary& s, std::ostream& out);

@@ -43,7 +43,7 @@ Json TrainConfigToJson(const TrainConfig& c) {
   j["tg_scale"] = c.tg_scale;
   if (c.eval_s != 0) j["eval_s"] = c.eval_s;
   if (!c.tg_init.empty()) j["tg_init"] = c.tg_init;
-  if (c.gait_shape) j["gait_shape"] = GaitShapeToJson(*c.gait_shape);
+  if (c.gait_shape) j["gait_shape"] = policy::GaitShapeToJson(*c.gait_shape);
   if (!c.init_from.empty()) j["init_from"] = c.init_from;
   if (c.feedback_bias) j["feedback_bias"] = true;
   return j;

@@ -12,9 +12,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "harness/policy/tg_policy.h"
 #include "harness/train/ars.h"
 #include "harness/train/reward.h"
-#include "harness/train/tg_policy.h"
 
 namespace solobench::train {
 
@@ -65,7 +65,7 @@ struct TrainConfig {
   // gait whose feet do not land when the schedule puts them down: the body's own pitching
   // lands solo8's hind pair early in a bound. The gait metric judges the contacts, not the
   // schedule. Written to config.json only when set.
-  std::optional<GaitShape> gait_shape;
+  std::optional<policy::GaitShape> gait_shape;
   // A trained run's checkpoint.json (path as given, from the working directory) to start from:
   // its best snapshot's θ and normalizer instead of θ = 0. This run's TG base (DefaultTgParams,
   // tg_init) is added as usual, so a tg_init that differs from the parent's moves the policy

@@ -9,9 +9,9 @@
 #include <string>
 
 #include "harness/core/json_reader.h"
+#include "harness/policy/tg_fields.h"
 #include "harness/train/ars.h"
 #include "harness/train/reward.h"
-#include "harness/train/tg_policy.h"
 #include "harness/train/train_config.h"
 
 namespace solobench::train {
@@ -50,27 +50,15 @@ void Visit(RewardConfig& c, V& v) {
 }
 
 template <class V>
-void Visit(GaitShape& g, V& v) {
-  using core::Range;
-  v.Required("phase_offset_cycle", g.phase_offset, Range::HalfOpen(0, 1));
-  v.Required("duty_factor", g.duty_factor, Range::Closed(0.05, 0.95));
-  v("turn_phase_shift_cycle_per_radps", g.turn_phase_shift, Range::Closed(-0.5, 0.5));
-  // FL is the reference the other lags are measured from
-  v.After([&g](core::JsonReader& r, const std::string& ptr) {
-    if (g.phase_offset[0] != 0)
-      r.Error(core::Pointer(ptr, "phase_offset_cycle") + "/0", "0 (FL is the reference)",
-              core::Json(g.phase_offset[0]).dump());
-  });
-}
-
-template <class V>
 void Visit(TrainConfig& c, V& v) {
   using core::Range;
   v("robot", c.robot);
-  v.OneOf("gait", c.gait, {ToString(Gait::kTrot), ToString(Gait::kLeap), ToString(Gait::kCrawl)});
+  v.OneOf("gait", c.gait,
+          {ToString(policy::Gait::kTrot), ToString(policy::Gait::kLeap),
+           ToString(policy::Gait::kCrawl)});
   v("variant", c.variant);
   v.OneOf("foot_space", c.foot_space,
-          {ToString(FootSpace::kJoint), ToString(FootSpace::kCartesian)});
+          {ToString(policy::FootSpace::kJoint), ToString(policy::FootSpace::kCartesian)});
   v("seed", c.seed, Range::AtLeast(0));
   v("iterations", c.iterations, Range::AtLeast(0));
   v("threads", c.threads);
@@ -96,7 +84,7 @@ void Visit(TrainConfig& c, V& v) {
   core::JsonReader& r = v.reader();
   v.Custom("tg_init", false, "an object", [&c, &r](const core::Json& j, const std::string& p) {
     r.Map(j, p, [&](const std::string& name, const core::Json& x, const std::string& xp) {
-      const auto& names = TgParamNames();
+      const auto& names = policy::TgParamNames();
       if (std::find(names.begin(), names.end(), name) == names.end()) {
         r.Error(xp, "one of the tg parameters " + core::Join(names, ", "),
                 "unknown key " + core::Quote(name));

@@ -34,36 +34,22 @@
 
 #include <nlohmann/json.hpp>
 
+#include "harness/policy/tg_policy.h"
 #include "harness/sim/simulation.h"
 #include "harness/train/ars.h"
 #include "harness/train/reward.h"
-#include "harness/train/tg_policy.h"
+#include "harness/train/rollout.h"
 #include "harness/train/train_config.h"
 
 namespace solobench::train {
 
-inline constexpr uint64_t kCommandStream = 0x636d64;  // "cmd"
-inline constexpr uint64_t kEvalStream = 0x6576616c;   // "eval"
 // θ ↔ policy parameters (normalizer from `stat`).
-TgPolicyParams ParamsFromTheta(const TrainConfig& c, const sim::RobotModel& model,
-                               const Eigen::VectorXd& theta, const Eigen::VectorXd& mean,
-                               const Eigen::VectorXd& std);
+policy::TgPolicyParams ParamsFromTheta(const TrainConfig& c, const sim::RobotModel& model,
+                                       const Eigen::VectorXd& theta, const Eigen::VectorXd& mean,
+                                       const Eigen::VectorXd& std);
 // θ's length: the TG entries, the feedback matrix row by row, then the bias where the config
 // trains one.
 int ThetaSize(const TrainConfig& c, const sim::RobotModel& model);
-
-struct RolloutResult {
-  double ret = 0;     // summed reward
-  int steps = 0;      // control steps survived
-  bool fell = false;  // ended before its time
-  RunningStat stat;   // policy inputs seen
-};
-
-// One rollout of `policy` on flat ground with `sim_spec`, constant `command`.
-RolloutResult Rollout(const sim::RobotModel& model, const TgPolicy& policy,
-                      const sim::SimulationSpec& sim_spec, uint64_t seed,
-                      const episode::CommandSample& command, double duration_s,
-                      const RewardConfig& reward, bool collect_stats);
 
 struct CurveRow {
   int iteration = 0;  // 1-based: after this many updates

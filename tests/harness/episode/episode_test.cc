@@ -9,6 +9,28 @@ namespace {
 
 const std::filesystem::path kRobots = std::filesystem::path(SOLOBENCH_SOURCE_DIR) / "robots";
 
+// Holds the default pose with the robot's standing gains (the pd_hold backend's behaviour,
+// without the backends library this layer sits below).
+class Hold : public Policy {
+ public:
+  explicit Hold(const sim::RobotModel& m) {
+    for (const auto& j : m.joints)
+      hold_.push_back({j.default_rad, 0.0, m.spec.standing_kp_Nm_per_rad,
+                       m.spec.standing_kd_Nm_s_per_rad, 0.0});
+  }
+  std::string name() const override { return "hold"; }
+  std::unique_ptr<PolicyState> NewEpisode() const override {
+    return std::make_unique<PolicyState>();
+  }
+  void Act(PolicyState&, const sim::RobotState&, const CommandSample&,
+           std::vector<sim::JointCommand>* out) const override {
+    *out = hold_;
+  }
+
+ private:
+  std::vector<sim::JointCommand> hold_;
+};
+
 TEST(Episode, PdHoldSurvivesAndRecordsEveryControlStep) {
   const sim::RobotModel m = sim::LoadRobotModel(kRobots, "solo9");
   EpisodeSpec spec;
@@ -16,8 +38,7 @@ TEST(Episode, PdHoldSurvivesAndRecordsEveryControlStep) {
   spec.commands.vx_m_s = 0.6;
   spec.commands.yaw_rate_rad_s = -0.4;
   spec.metrics.steady_start_s = 0.5;
-  const auto policy = MakePolicy(spec.policy, m);
-  const EpisodeOutcome out = RunEpisode(m, *policy, spec, 1);
+  const EpisodeOutcome out = RunEpisode(m, Hold(m), spec, 1);
   EXPECT_EQ(out.status, core::EpisodeStatus::kSurvived);
   EXPECT_EQ(out.trajectory.samples.size(), 101u);  // t = 0 plus 100 steps of 20 ms
   EXPECT_NEAR(out.trajectory.end_time_s, 2.0, 1e-9);
@@ -63,10 +84,58 @@ TEST(Episode, CancelStopsAtTheNextControlStep) {
   const sim::RobotModel m = sim::LoadRobotModel(kRobots, "solo8");
   EpisodeSpec spec;
   std::atomic<bool> cancel{true};
-  const auto policy = MakePolicy(spec.policy, m);
-  const EpisodeOutcome out = RunEpisode(m, *policy, spec, 1, {.cancel = &cancel});
+  const EpisodeOutcome out = RunEpisode(m, Hold(m), spec, 1, {.cancel = &cancel});
   EXPECT_TRUE(out.cancelled);
   EXPECT_EQ(out.trajectory.samples.size(), 1u);
+}
+
+// Counts what it is shown; the last step's termination and time are kept.
+struct Counter : EpisodeObserver {
+  int resets = 0, steps = 0;
+  double last_t_s = -1;
+  bool last_done = false;
+  void OnReset(const sim::Simulation& sim, const PolicyState&) override {
+    ++resets;
+    last_t_s = sim.state().t_s;
+  }
+  void OnStep(const StepView& step) override {
+    ++steps;
+    EXPECT_EQ(step.action.size(), static_cast<size_t>(step.sim.state().q.size()));
+    last_t_s = step.sim.state().t_s;
+    last_done = step.termination.done();
+  }
+};
+
+TEST(Episode, TheObserverSeesTheResetAndEveryStepTheRecordedRunHas) {
+  const sim::RobotModel m = sim::LoadRobotModel(kRobots, "solo8");
+  EpisodeSpec spec;
+  spec.duration_s = 1.0;
+  spec.metrics.steady_start_s = 0.5;
+  Counter seen;
+  const EpisodeOutcome recorded = RunEpisode(m, Hold(m), spec, 3, {.observer = &seen});
+  EXPECT_EQ(seen.resets, 1);
+  EXPECT_EQ(seen.steps, 50);
+  EXPECT_EQ(seen.last_t_s, recorded.trajectory.end_time_s);
+  EXPECT_FALSE(seen.last_done);
+  // unrecorded: the same episode, without the trajectory and metrics
+  Counter again;
+  const EpisodeOutcome bare =
+      RunEpisode(m, Hold(m), spec, 3, {.observer = &again, .record = false});
+  EXPECT_EQ(again.steps, 50);
+  EXPECT_EQ(bare.status, recorded.status);
+  EXPECT_EQ(bare.trajectory.end_time_s, recorded.trajectory.end_time_s);
+  EXPECT_TRUE(bare.trajectory.samples.empty());
+  EXPECT_TRUE(bare.metrics.empty());
+  EXPECT_FALSE(recorded.metrics.empty());
+}
+
+TEST(Episode, ARefusedActionIsNotObserved) {
+  const sim::RobotModel m = sim::LoadRobotModel(kRobots, "solo8");
+  EpisodeSpec spec;
+  spec.duration_s = 1.0;
+  Counter seen;
+  RunEpisode(m, NanAt(7), spec, 1, {.observer = &seen});
+  EXPECT_EQ(seen.steps, 7);  // steps 0..6 ran; step 7's action was refused
 }
 
 }  // namespace

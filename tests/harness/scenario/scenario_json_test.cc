@@ -80,7 +80,8 @@ TEST(ScenarioJsonTest, TerminationMetricsOutputsRoundTrip) {
           "max_roll_rad": 0.5, "max_pitch_rad": 0.6, "max_base_speed_m_s": 20.0,
           "max_joint_speed_rad_s": 100.0})");
   ExpectRoundTrip<metrics::MetricOptions>(R"({"steady_start_s": 2.0, "contact_speed_m_s": 0.05})");
-  ExpectRoundTrip<OutputSpec>(R"({"formats": ["latex", "junit"], "group_by": ["robot"]})");
+  ExpectRoundTrip<OutputSpec>(R"({"formats": ["latex", "junit"], "group_by": ["robot"],
+    "summary_metrics": ["turning_radius_m"], "paper_table": {"table": "III", "terrain": ""}})");
 }
 
 TEST(ScenarioJsonTest, SweepRoundTrips) {
@@ -142,7 +143,7 @@ ScenarioSpec Sample() {
   s.outputs.formats = {"latex", "junit"};
   s.outputs.group_by = {GroupKey::kGait};
   s.outputs.summary_metrics = {"turning_radius_m"};
-  s.outputs.paper_table = {"III", ""};
+  s.outputs.paper_table = {"II", "uneven ground"};
   s.render = {"top", 320, 240, 25, "checker"};
   SweepSpec sweep;
   sweep.grid = std::vector<GridAxis>{{{"/terrain/kind"}, {"flat", "steps"}, "terrain"}};

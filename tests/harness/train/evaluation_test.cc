@@ -15,7 +15,7 @@ const std::filesystem::path kRobots = std::filesystem::path(SOLOBENCH_SOURCE_DIR
 // figures.
 TEST(Evaluate, FiguresPerCommandAndThreadIndependent) {
   const sim::RobotModel m = sim::LoadRobotModel(kRobots, "solo8");
-  const TgPolicyParams p = DefaultTgParams(m, Gait::kTrot);
+  const policy::TgPolicyParams p = policy::DefaultTgParams(m, policy::Gait::kTrot);
   const EvaluationSummary one = Evaluate(m, p, 0.5, -0.2, 3, 9, 6.0, 1);
   const EvaluationSummary two = Evaluate(m, p, 0.5, -0.2, 3, 9, 6.0, 2);
   EXPECT_EQ(one.episodes, 3);
@@ -44,7 +44,8 @@ TEST(Evaluate, FiguresPerCommandAndThreadIndependent) {
 
 TEST(Evaluate, Solo9ReportsItsWaist) {
   const sim::RobotModel m = sim::LoadRobotModel(kRobots, "solo9");
-  const EvaluationSummary s = Evaluate(m, DefaultTgParams(m, Gait::kTrot), 0.6, -0.4, 1, 3, 6.0, 1);
+  const EvaluationSummary s =
+      Evaluate(m, policy::DefaultTgParams(m, policy::Gait::kTrot), 0.6, -0.4, 1, 3, 6.0, 1);
   ASSERT_EQ(s.survived, 1);
   EXPECT_TRUE(std::isfinite(s.waist_rms));
   std::ostringstream out;

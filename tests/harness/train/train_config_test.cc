@@ -152,7 +152,7 @@ TEST(TrainConfig, FeedbackBiasIsWrittenOnlyWhenSet) {
 TEST(TrainConfig, GaitShapeRoundTripsAndIsChecked) {
   EXPECT_FALSE(TrainConfigToJson(TrainConfig{}).contains("gait_shape"));
   TrainConfig c;
-  c.gait_shape = GaitShape{{0.0, 0.0, 0.6, 0.6}, 0.55};
+  c.gait_shape = policy::GaitShape{{0.0, 0.0, 0.6, 0.6}, 0.55};
   const auto j = TrainConfigToJson(c);
   const TrainConfig back = TrainConfigFromJson(j);
   ASSERT_TRUE(back.gait_shape.has_value());

@@ -36,17 +36,18 @@ TEST(Trainer, ThetaMapsOntoTheFootSpacesParameters) {
   const sim::RobotModel m = sim::LoadRobotModel(kRobots, c.robot);
   Eigen::VectorXd theta = Eigen::VectorXd::Zero(ThetaSize(c, m));
   theta.head<5>() << 0.1, 0.2, 0.3, 0.4, 0.5;
-  const int in = ActorObsDim(m.num_dofs()) + kPhaseFeatures;
+  const int in = policy::ActorObsDim(m.num_dofs()) + policy::kPhaseFeatures;
   const Eigen::VectorXd mean = Eigen::VectorXd::Zero(in), std = Eigen::VectorXd::Ones(in);
-  const TgPolicyParams joint = ParamsFromTheta(c, m, theta, mean, std);
-  const TgPolicyParams joint0 = DefaultTgParams(m, Gait::kTrot);
+  const policy::TgPolicyParams joint = ParamsFromTheta(c, m, theta, mean, std);
+  const policy::TgPolicyParams joint0 = policy::DefaultTgParams(m, policy::Gait::kTrot);
   EXPECT_NEAR(joint.tg.stride_rad - joint0.tg.stride_rad, c.tg_scale[1] * 0.2, 1e-12);
   EXPECT_NEAR(joint.tg.turn_per_radps - joint0.tg.turn_per_radps, c.tg_scale[4] * 0.5, 1e-12);
   EXPECT_EQ(joint.tg.step_gain, joint0.tg.step_gain);
   c.foot_space = "cartesian";
-  const TgPolicyParams cart = ParamsFromTheta(c, m, theta, mean, std);
-  const TgPolicyParams cart0 = DefaultTgParams(m, Gait::kTrot, FootSpace::kCartesian);
-  EXPECT_EQ(cart.tg.foot_space, FootSpace::kCartesian);
+  const policy::TgPolicyParams cart = ParamsFromTheta(c, m, theta, mean, std);
+  const policy::TgPolicyParams cart0 =
+      policy::DefaultTgParams(m, policy::Gait::kTrot, policy::FootSpace::kCartesian);
+  EXPECT_EQ(cart.tg.foot_space, policy::FootSpace::kCartesian);
   EXPECT_NEAR(cart.tg.step_m - cart0.tg.step_m, c.tg_scale[1] * 0.2, 1e-12);
   EXPECT_NEAR(cart.tg.step_gain - cart0.tg.step_gain, c.tg_scale[2] * 0.3, 1e-12);
   EXPECT_NEAR(cart.tg.lift_m - cart0.tg.lift_m, c.tg_scale[3] * 0.4, 1e-12);
@@ -63,20 +64,22 @@ TEST(Trainer, TgInitReplacesTheDefaultUnderTheta) {
   const sim::RobotModel m = sim::LoadRobotModel(kRobots, c.robot);
   Eigen::VectorXd theta = Eigen::VectorXd::Zero(ThetaSize(c, m));
   theta[0] = 0.1;
-  const int in = ActorObsDim(m.num_dofs()) + kPhaseFeatures;
-  const TgPolicyParams p =
+  const int in = policy::ActorObsDim(m.num_dofs()) + policy::kPhaseFeatures;
+  const policy::TgPolicyParams p =
       ParamsFromTheta(c, m, theta, Eigen::VectorXd::Zero(in), Eigen::VectorXd::Ones(in));
   EXPECT_EQ(p.tg.turn_per_radps, 0.2);
   EXPECT_NEAR(p.tg.frequency_hz, 3.0 + c.tg_scale[0] * 0.1, 1e-12);
-  EXPECT_EQ(p.tg.lift_m, DefaultTgParams(m, Gait::kTrot, FootSpace::kCartesian).tg.lift_m);
+  EXPECT_EQ(
+      p.tg.lift_m,
+      policy::DefaultTgParams(m, policy::Gait::kTrot, policy::FootSpace::kCartesian).tg.lift_m);
 }
 
 // With feedback_bias, θ ends with one constant per feedback output; without, there is none.
 TEST(Trainer, ThetaEndsWithTheFeedbackBiasWhereOneIsTrained) {
   TrainConfig c = Tiny();
   const sim::RobotModel m = sim::LoadRobotModel(kRobots, c.robot);
-  const int in = ActorObsDim(m.num_dofs()) + kPhaseFeatures;
-  const int outputs = m.num_dofs() + kNumModulations;
+  const int in = policy::ActorObsDim(m.num_dofs()) + policy::kPhaseFeatures;
+  const int outputs = m.num_dofs() + policy::kNumModulations;
   const Eigen::VectorXd mean = Eigen::VectorXd::Zero(in), std = Eigen::VectorXd::Ones(in);
   const int plain = ThetaSize(c, m);
   EXPECT_EQ(ParamsFromTheta(c, m, Eigen::VectorXd::Zero(plain), mean, std).feedback_bias.size(), 0);
@@ -85,7 +88,7 @@ TEST(Trainer, ThetaEndsWithTheFeedbackBiasWhereOneIsTrained) {
   Eigen::VectorXd theta = Eigen::VectorXd::Zero(plain + outputs);
   theta[plain - 1] = 0.5;  // the matrix's last entry
   for (int i = 0; i < outputs; ++i) theta[plain + i] = 0.01 * (i + 1);
-  const TgPolicyParams p = ParamsFromTheta(c, m, theta, mean, std);
+  const policy::TgPolicyParams p = ParamsFromTheta(c, m, theta, mean, std);
   ASSERT_EQ(p.feedback_bias.size(), outputs);
   for (int i = 0; i < outputs; ++i) EXPECT_EQ(p.feedback_bias[i], 0.01 * (i + 1));
   EXPECT_EQ(p.feedback(outputs - 1, in - 1), 0.5);
@@ -98,19 +101,19 @@ TEST(Trainer, GaitShapeReplacesTheGaitsSchedule) {
   c.gait = "leap";
   const sim::RobotModel m = sim::LoadRobotModel(kRobots, c.robot);
   const Eigen::VectorXd theta = Eigen::VectorXd::Zero(ThetaSize(c, m));
-  const int in = ActorObsDim(m.num_dofs()) + kPhaseFeatures;
+  const int in = policy::ActorObsDim(m.num_dofs()) + policy::kPhaseFeatures;
   const Eigen::VectorXd mean = Eigen::VectorXd::Zero(in), std = Eigen::VectorXd::Ones(in);
-  const GaitShape leap = GaitShapeFor(Gait::kLeap);
+  const policy::GaitShape leap = policy::GaitShapeFor(policy::Gait::kLeap);
   EXPECT_EQ(ParamsFromTheta(c, m, theta, mean, std).shape.phase_offset, leap.phase_offset);
-  c.gait_shape = GaitShape{{0.0, 0.0, 0.6, 0.6}, 0.5};
-  const TgPolicyParams p = ParamsFromTheta(c, m, theta, mean, std);
+  c.gait_shape = policy::GaitShape{{0.0, 0.0, 0.6, 0.6}, 0.5};
+  const policy::TgPolicyParams p = ParamsFromTheta(c, m, theta, mean, std);
   EXPECT_EQ(p.shape.phase_offset, c.gait_shape->phase_offset);
   EXPECT_EQ(p.shape.duty_factor, 0.5);
   // The policy file carries the schedule, so the shipped policy runs it.
   const auto file = Dir("shape") / "policy.json";
   std::filesystem::create_directories(file.parent_path());
-  SaveTgPolicy(p, file);
-  EXPECT_EQ(LoadTgPolicy(file).shape.phase_offset, c.gait_shape->phase_offset);
+  policy::SaveTgPolicy(p, file);
+  EXPECT_EQ(policy::LoadTgPolicy(file).shape.phase_offset, c.gait_shape->phase_offset);
 }
 
 TEST(Trainer, SameSeedSameParametersWithOneAndTwoThreads) {
@@ -140,7 +143,7 @@ TEST(Trainer, BiasRunIsDeterministicAcrossThreads) {
   const TrainResult b = Train(c, kRobots, dir, false, nullptr);
   EXPECT_EQ(a.theta, b.theta);  // bit-identical
   EXPECT_EQ(a.best_eval, b.best_eval);
-  const TgPolicyParams p = LoadTgPolicy(dir / "policy.json");
+  const policy::TgPolicyParams p = policy::LoadTgPolicy(dir / "policy.json");
   ASSERT_EQ(p.feedback_bias.size(), p.num_outputs());
 }
 
@@ -156,7 +159,7 @@ TEST(Trainer, CartesianRunIsDeterministicAcrossThreads) {
   const TrainResult b = Train(c, kRobots, Dir("cart2"), false, nullptr);
   EXPECT_EQ(a.theta, b.theta);
   EXPECT_EQ(a.best_eval, b.best_eval);
-  EXPECT_EQ(LoadTgPolicy(dir / "policy.json").tg.foot_space, FootSpace::kCartesian);
+  EXPECT_EQ(policy::LoadTgPolicy(dir / "policy.json").tg.foot_space, policy::FootSpace::kCartesian);
 }
 
 // Evaluation episodes run eval_s, not rollout_s; the training itself is unchanged.
@@ -182,7 +185,7 @@ TEST(Trainer, PolicyCarriesTheCallersProvenanceAndTheLastCurveRow) {
   const auto dir = Dir("provenance");
   const TrainResult r = Train(c, kRobots, dir, false, nullptr, nullptr,
                               {{"git_commit", "abc123"}, {"command", "solobench train -x"}});
-  const nlohmann::ordered_json prov = LoadTgPolicy(dir / "policy.json").provenance;
+  const nlohmann::ordered_json prov = policy::LoadTgPolicy(dir / "policy.json").provenance;
   EXPECT_EQ(prov.at("git_commit"), "abc123");
   EXPECT_EQ(prov.at("command"), "solobench train -x");
   EXPECT_EQ(prov.at("seed"), c.seed);  // the trainer's own entries stay
@@ -206,7 +209,7 @@ TEST(Trainer, ResumeFromACheckpointEqualsAnUninterruptedRun) {
   EXPECT_TRUE(std::filesystem::exists(dir / "learning_curve.csv"));
   EXPECT_TRUE(std::filesystem::exists(dir / "config.json"));
   // The written policy loads and runs.
-  const TgPolicyParams p = LoadTgPolicy(dir / "policy.json");
+  const policy::TgPolicyParams p = policy::LoadTgPolicy(dir / "policy.json");
   EXPECT_EQ(p.robot, "solo8");
   // A checkpoint made with other settings is refused.
   c.ars.step_size = 0.5;
@@ -221,7 +224,7 @@ TEST(Trainer, InitFromStartsAtTheParentsBestSnapshot) {
   c.eval_every = 1;
   const auto parent_dir = Dir("parent");
   Train(c, kRobots, parent_dir, false, nullptr);
-  const TgPolicyParams parent = LoadTgPolicy(parent_dir / "policy.json");
+  const policy::TgPolicyParams parent = policy::LoadTgPolicy(parent_dir / "policy.json");
 
   TrainConfig child = c;
   child.init_from = (parent_dir / "checkpoint.json").string();
@@ -229,7 +232,7 @@ TEST(Trainer, InitFromStartsAtTheParentsBestSnapshot) {
   child.iterations = 0;
   const auto dir = Dir("child");
   Train(child, kRobots, dir, false, nullptr);
-  const TgPolicyParams start = LoadTgPolicy(dir / "policy.json");
+  const policy::TgPolicyParams start = policy::LoadTgPolicy(dir / "policy.json");
   EXPECT_EQ(start.feedback, parent.feedback);
   EXPECT_EQ(start.tg.frequency_hz, parent.tg.frequency_hz);
   EXPECT_EQ(start.tg.stride_per_turn_radps, 0.2);
@@ -261,17 +264,17 @@ TEST(Trainer, InitFromAParentWithoutBiasStartsTheBiasAtZero) {
   TrainConfig c = Tiny();
   const auto parent_dir = Dir("parent_nobias");
   Train(c, kRobots, parent_dir, false, nullptr);
-  const TgPolicyParams parent = LoadTgPolicy(parent_dir / "policy.json");
+  const policy::TgPolicyParams parent = policy::LoadTgPolicy(parent_dir / "policy.json");
   EXPECT_EQ(parent.feedback_bias.size(), 0);
 
   TrainConfig child = c;
   child.init_from = (parent_dir / "checkpoint.json").string();
   child.feedback_bias = true;
   child.iterations = 0;
-  const TgPolicyParams start = [&] {
+  const policy::TgPolicyParams start = [&] {
     const auto dir = Dir("child_bias0");
     Train(child, kRobots, dir, false, nullptr);
-    return LoadTgPolicy(dir / "policy.json");
+    return policy::LoadTgPolicy(dir / "policy.json");
   }();
   EXPECT_EQ(start.feedback, parent.feedback);
   EXPECT_EQ(start.feedback_bias, Eigen::VectorXd::Zero(parent.num_outputs()));

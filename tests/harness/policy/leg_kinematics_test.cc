@@ -1,10 +1,10 @@
-#include "harness/train/leg_kinematics.h"
+#include "harness/policy/leg_kinematics.h"
 
 #include <gtest/gtest.h>
 
 #include <string>
 
-namespace solobench::train {
+namespace solobench::policy {
 namespace {
 
 const std::filesystem::path kRobots = std::filesystem::path(SOLOBENCH_SOURCE_DIR) / "robots";
@@ -88,4 +88,4 @@ TEST(LegChain, RejectsAJointOffTheChain) {
 }
 
 }  // namespace
-}  // namespace solobench::train
+}  // namespace solobench::policy

@@ -1,4 +1,4 @@
-#include "harness/train/tg_policy.h"
+#include "harness/policy/tg_policy.h"
 
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 
 #include "metrics/gait.h"
 
-namespace solobench::train {
+namespace solobench::policy {
 namespace {
 
 const std::filesystem::path kRobots = std::filesystem::path(SOLOBENCH_SOURCE_DIR) / "robots";
@@ -359,4 +359,4 @@ TEST(TgPolicy, HeadingErrorTurnsBackTowardsTheTarget) {
 }
 
 }  // namespace
-}  // namespace solobench::train
+}  // namespace solobench::policy

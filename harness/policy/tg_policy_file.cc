@@ -4,10 +4,10 @@
 #include <stdexcept>
 
 #include "harness/core/json_reader.h"
-#include "harness/train/tg_policy.h"
-#include "harness/train/train_fields.h"
+#include "harness/policy/tg_fields.h"
+#include "harness/policy/tg_policy.h"
 
-namespace solobench::train {
+namespace solobench::policy {
 
 namespace {
 
@@ -232,4 +232,4 @@ TgPolicyParams LoadTgPolicy(const std::filesystem::path& file) {
   }
 }
 
-}  // namespace solobench::train
+}  // namespace solobench::policy

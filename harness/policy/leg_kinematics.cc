@@ -1,9 +1,9 @@
-#include "harness/train/leg_kinematics.h"
+#include "harness/policy/leg_kinematics.h"
 
 #include <algorithm>
 #include <stdexcept>
 
-namespace solobench::train {
+namespace solobench::policy {
 
 LegChain::LegChain(const sim::RobotModel& model, int foot_link, const std::vector<int>& leg_joints)
     : leg_joints_(leg_joints) {
@@ -80,4 +80,4 @@ double LegChain::Solve(const Eigen::Vector3d& target_H, Eigen::VectorXd* q) cons
   return error.norm();
 }
 
-}  // namespace solobench::train
+}  // namespace solobench::policy

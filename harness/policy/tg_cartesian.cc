@@ -4,9 +4,9 @@
 #include <cmath>
 #include <numbers>
 
-#include "harness/train/tg_policy.h"
+#include "harness/policy/tg_policy.h"
 
-namespace solobench::train {
+namespace solobench::policy {
 
 Eigen::Vector3d TgPolicy::FootTarget(int k, double ph, const Eigen::Vector2d& d,
                                      double lift_m) const {
@@ -68,4 +68,4 @@ Eigen::VectorXd TgPolicy::CartesianOffsets(double phase, const episode::CommandS
   return off;
 }
 
-}  // namespace solobench::train
+}  // namespace solobench::policy

@@ -1,13 +1,19 @@
-#include "harness/episode/policy.h"
+// The backends together: each registered under its name by RegisterBackends.
+#include "harness/policy/backends.h"
 
 #include <gtest/gtest.h>
 
 namespace solobench::episode {
 namespace {
 
+class Backends : public ::testing::Test {
+ protected:
+  void SetUp() override { policy::RegisterBackends(); }
+};
+
 const std::filesystem::path kRobots = std::filesystem::path(SOLOBENCH_SOURCE_DIR) / "robots";
 
-TEST(Policy, PdHoldTargetsTheDefaultPoseWithStandingGains) {
+TEST_F(Backends, PdHoldTargetsTheDefaultPoseWithStandingGains) {
   const sim::RobotModel m = sim::LoadRobotModel(kRobots, "solo9");
   const auto p = MakePolicy(PolicySpec{}, m);
   auto st = p->NewEpisode();
@@ -20,7 +26,7 @@ TEST(Policy, PdHoldTargetsTheDefaultPoseWithStandingGains) {
   }
 }
 
-TEST(Policy, ReplayPlaysRowsThenHoldsTheLast) {
+TEST_F(Backends, ReplayPlaysRowsThenHoldsTheLast) {
   const sim::RobotModel m = sim::LoadRobotModel(kRobots, "solo8");
   PolicySpec spec;
   spec.backend = "replay";
@@ -43,7 +49,7 @@ TEST(Policy, ReplayPlaysRowsThenHoldsTheLast) {
   }
 }
 
-TEST(Policy, UnknownBackendListsTheRegisteredOnes) {
+TEST_F(Backends, UnknownBackendListsTheRegisteredOnes) {
   const sim::RobotModel m = sim::LoadRobotModel(kRobots, "solo8");
   PolicySpec spec;
   spec.backend = "magic";
@@ -51,8 +57,15 @@ TEST(Policy, UnknownBackendListsTheRegisteredOnes) {
     MakePolicy(spec, m);
     FAIL();
   } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(), "unknown policy backend \"magic\" (allowed: pd_hold, replay)");
+    EXPECT_STREQ(e.what(), "unknown policy backend \"magic\" (allowed: onnx, pd_hold, replay, tg)");
   }
+}
+
+TEST_F(Backends, RegisteringAgainChangesNothing) {
+  const auto before = PolicyBackendNames();
+  policy::RegisterBackends();
+  EXPECT_EQ(PolicyBackendNames(), before);
+  EXPECT_EQ(before, (std::vector<std::string>{"onnx", "pd_hold", "replay", "tg"}));
 }
 
 }  // namespace

@@ -14,7 +14,7 @@
 
 #include "harness/sim/robot_model.h"
 
-namespace solobench::train {
+namespace solobench::policy {
 
 class LegChain {
  public:
@@ -52,4 +52,4 @@ class LegChain {
   std::vector<int> leg_joints_;
 };
 
-}  // namespace solobench::train
+}  // namespace solobench::policy

@@ -1,4 +1,4 @@
-#include "harness/train/tg_policy.h"
+#include "harness/policy/tg_policy.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 #include <numbers>
 #include <stdexcept>
 
-namespace solobench::train {
+namespace solobench::policy {
 
 namespace {
 
@@ -367,4 +367,4 @@ void RegisterTgBackend() {
       });
 }
 
-}  // namespace solobench::train
+}  // namespace solobench::policy

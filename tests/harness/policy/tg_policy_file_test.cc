@@ -2,9 +2,9 @@
 
 #include <string>
 
-#include "harness/train/tg_policy.h"
+#include "harness/policy/tg_policy.h"
 
-namespace solobench::train {
+namespace solobench::policy {
 namespace {
 
 const std::filesystem::path kRobots = std::filesystem::path(SOLOBENCH_SOURCE_DIR) / "robots";
@@ -166,4 +166,4 @@ TEST(TgPolicyFile, ErrorsNameTheField) {
 }
 
 }  // namespace
-}  // namespace solobench::train
+}  // namespace solobench::policy

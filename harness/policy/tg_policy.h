@@ -35,10 +35,10 @@
 #include <nlohmann/json.hpp>
 
 #include "harness/episode/policy.h"
+#include "harness/policy/leg_kinematics.h"
 #include "harness/sim/robot_model.h"
-#include "harness/train/leg_kinematics.h"
 
-namespace solobench::train {
+namespace solobench::policy {
 
 enum class Gait { kTrot, kLeap, kCrawl };
 const char* ToString(Gait gait);          // "trot", "leap", "crawl"
@@ -273,4 +273,4 @@ class TgPolicy : public episode::Policy {
 // Registers backend "tg" (PolicySpec.file: the parameter file). Safe to call more than once.
 void RegisterTgBackend();
 
-}  // namespace solobench::train
+}  // namespace solobench::policy

@@ -3,9 +3,9 @@
 
 #include <cmath>
 
-#include "harness/train/tg_policy.h"
+#include "harness/policy/tg_policy.h"
 
-namespace solobench::train {
+namespace solobench::policy {
 namespace {
 
 const std::filesystem::path kRobots = std::filesystem::path(SOLOBENCH_SOURCE_DIR) / "robots";
@@ -187,4 +187,4 @@ TEST(TgCartesian, LevellingLiftsStanceFeetByTheirLegsRise) {
 }
 
 }  // namespace
-}  // namespace solobench::train
+}  // namespace solobench::policy
