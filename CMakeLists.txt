@@ -25,6 +25,32 @@ endif()
 
 include(cmake/Dependencies.cmake)
 
+# Precompiled headers: nlohmann/json, Eigen and (in tests) GoogleTest reach nearly every
+# translation unit and each costs seconds to parse; compiling them once per target instead of
+# once per file is most of a fresh build's time on 2 cores. SOLOBENCH_PCH=OFF builds without
+# them (which also checks that every file includes what it uses).
+option(SOLOBENCH_PCH "Precompile the heavy third-party headers" ON)
+# With <string> from a precompiled header, GCC 12 no longer treats libstdc++'s inlined
+# char_traits copies as system-header code and reports its known false positives there
+# (GCC bug 105651: -Wstringop-overflow, -Warray-bounds); the SOLOBENCH_PCH=OFF build keeps both.
+if(SOLOBENCH_PCH AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION
+                                                              VERSION_LESS 13)
+  add_compile_options(-Wno-stringop-overflow -Wno-array-bounds)
+endif()
+function(solobench_precompile target)
+  if(NOT SOLOBENCH_PCH)
+    return()
+  endif()
+  set(headers <algorithm> <functional> <map> <memory> <string> <vector> <nlohmann/json.hpp>)
+  if("EIGEN" IN_LIST ARGN)
+    list(APPEND headers <Eigen/Core> <Eigen/Geometry>)
+  endif()
+  if("GTEST" IN_LIST ARGN)
+    list(APPEND headers <gtest/gtest.h>)
+  endif()
+  target_precompile_headers(${target} PRIVATE ${headers})
+endfunction()
+
 # Where robots/ lives in the source tree; the binary also accepts --robots-dir or
 # SOLOBENCH_ROBOTS_DIR so an installed copy can point elsewhere.
 set(SOLOBENCH_ROBOTS_DIR "${CMAKE_CURRENT_SOURCE_DIR}/robots")

@@ -19,7 +19,7 @@ namespace solobench::reports {
 namespace {
 
 // The key fields a group can be made of: every text and integer field of the row schema.
-std::vector<std::string> GroupColumns() {
+std::vector<std::string> KeyColumns() {
   std::vector<std::string> names;
   const metrics::EpisodeRecord none;
   metrics::VisitRowFields(none, [&](const char* name, const auto& v) {
@@ -177,7 +177,7 @@ std::string RecordColumn(const metrics::EpisodeRecord& r, const std::string& col
   if (column.size() > prefix.size() && column.compare(0, prefix.size(), prefix) == 0)
     return ConditionValue(r.condition, column.substr(prefix.size()));
   throw std::invalid_argument("RecordColumn: unknown column '" + column + "'; expected one of [" +
-                              Join(GroupColumns(), ", ") + "] or condition.KEY");
+                              Join(KeyColumns(), ", ") + "] or condition.KEY");
 }
 
 std::vector<AggregateRow> GroupBy(const std::vector<metrics::EpisodeRecord>& records,

@@ -1,6 +1,7 @@
 #include "reports/markdown_reporter.h"
 
 #include <algorithm>
+#include <cstdio>
 
 #include "reports/text_table.h"
 
@@ -24,6 +25,26 @@ std::string Cell(const std::string& text) {
 
 std::string MeanStd(double mean, double std, int decimals) {
   return FormatFixed(mean, decimals) + " ± " + FormatFixed(std, decimals);
+}
+
+// A terminal's cell: three significant digits, the std to two.
+std::string BriefMetricCell(const MetricSummary& m) {
+  if (m.count == 0) return "—";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.3g ± %.2g", m.mean, m.std);
+  return m.nan_count > 0 ? std::string(buf) + " (n=" + std::to_string(m.count) + ")" : buf;
+}
+
+// A metric's name without its unit suffix ("forward_speed_error_m_s" -> "forward_speed_error"),
+// for a terminal's header; the unit is said under the table.
+std::string BriefMetricName(const metrics::MetricInfo& info) {
+  for (const char* suffix : {"_m_s", "_rad_s", "_rad", "_pct", "_m", "_s"}) {
+    const std::string sfx = suffix;
+    if (info.name.size() > sfx.size() &&
+        info.name.compare(info.name.size() - sfx.size(), sfx.size(), sfx) == 0)
+      return info.name.substr(0, info.name.size() - sfx.size());
+  }
+  return info.name;
 }
 
 std::string MetricCell(const MetricSummary& m) {
@@ -77,8 +98,33 @@ void MarkdownReporter::OnAdd(const std::vector<AggregateRow>& rows, const std::s
   const int ci_pct = static_cast<int>(std::lround(rows.front().bootstrap.confidence * 100));
 
   const bool full = !options_.brief;
-  std::vector<std::string> header = columns;
-  header.push_back("episodes");
+  // brief: a key that every row shares is said once above the table, not in every row
+  std::vector<bool> shown(columns.size(), true);
+  bool shown_episodes = true;
+  if (!full && rows.size() > 1) {
+    std::string shared;
+    for (size_t c = 0; c < columns.size(); ++c) {
+      shown[c] = std::any_of(rows.begin(), rows.end(), [&](const AggregateRow& r) {
+        return r.keys[c].second != rows.front().keys[c].second;
+      });
+      if (!shown[c])
+        shared += (shared.empty() ? "" : ", ") + columns[c] + " " + rows.front().keys[c].second;
+    }
+    const bool same_episodes = std::all_of(rows.begin(), rows.end(), [&](const AggregateRow& r) {
+      return r.episodes == rows.front().episodes;
+    });
+    if (same_episodes) {
+      shown_episodes = false;
+      shared += (shared.empty() ? "" : ", ") + std::to_string(rows.front().episodes) + " episodes";
+    }
+    if (!shared.empty()) out_ << "All rows: " << shared << ".\n\n";
+  }
+  std::vector<std::string> header;
+  for (size_t c = 0; c < columns.size(); ++c)
+    if (shown[c])
+      header.push_back(!full && columns[c] == "condition_label" ? "condition" : columns[c]);
+  const size_t key_columns = header.size();
+  if (shown_episodes) header.push_back("episodes");
   if (full) header.push_back("repeats");
   header.push_back("survival (%)");
   header.push_back(std::to_string(ci_pct) + " % CI");
@@ -86,27 +132,38 @@ void MarkdownReporter::OnAdd(const std::vector<AggregateRow>& rows, const std::s
     for (const char* h : {"survived", "fell", "diverged", "error"}) header.push_back(h);
   if (options_.metrics)
     for (const auto& m : rows.front().metrics)
-      header.push_back(full ? MarkdownMetricHeader(m.info) : m.info.name);
+      header.push_back(full ? MarkdownMetricHeader(m.info) : BriefMetricName(m.info));
 
   TextTable table(header);
-  for (size_t c = 0; c < columns.size(); ++c) table.SetAlign(c, TextTable::Align::kLeft);
+  for (size_t c = 0; c < key_columns; ++c) table.SetAlign(c, TextTable::Align::kLeft);
   for (const auto& row : rows) {
     std::vector<std::string> cells;
-    for (const auto& key : row.keys) cells.push_back(Cell(key.second));
-    cells.push_back(std::to_string(row.episodes));
+    for (size_t c = 0; c < row.keys.size(); ++c)
+      if (shown[c]) cells.push_back(Cell(row.keys[c].second));
+    if (shown_episodes) cells.push_back(std::to_string(row.episodes));
     if (full) cells.push_back(std::to_string(row.repeats));
-    // two decimals, as the paper prints its tables
-    cells.push_back(MeanStd(row.survival_mean_pct, row.survival_std_pct, 2));
-    cells.push_back("[" + FormatFixed(row.survival_ci_pct.low, 1) + ", " +
-                    FormatFixed(row.survival_ci_pct.high, 1) + "]");
+    // two decimals, as the paper prints its tables; a terminal's table makes do with fewer
+    cells.push_back(MeanStd(row.survival_mean_pct, row.survival_std_pct, full ? 2 : 1));
+    cells.push_back("[" + FormatFixed(row.survival_ci_pct.low, full ? 1 : 0) + ", " +
+                    FormatFixed(row.survival_ci_pct.high, full ? 1 : 0) + "]");
     if (full)
       for (int n : {row.status.survived, row.status.fell, row.status.diverged, row.status.error})
         cells.push_back(std::to_string(n));
     if (options_.metrics)
-      for (const auto& m : row.metrics) cells.push_back(MetricCell(m));
+      for (const auto& m : row.metrics) cells.push_back(full ? MetricCell(m) : BriefMetricCell(m));
     table.AddRow(std::move(cells));
   }
   table.Print(out_, /*markdown=*/true);
+  if (!full && options_.metrics && !rows.front().metrics.empty()) {
+    std::string units;
+    for (const auto& m : rows.front().metrics)
+      units += (units.empty() ? "" : ", ") + BriefMetricName(m.info) + " " +
+               (m.info.unit.empty() ? "(no unit)" : m.info.unit) +
+               (m.info.direction == metrics::Direction::kLowerIsBetter    ? " (lower is better)"
+                : m.info.direction == metrics::Direction::kHigherIsBetter ? " (higher is better)"
+                                                                          : "");
+    out_ << "\nMean ± std over episodes: " << units << ".\n";
+  }
   out_ << "\n";
 }
 

@@ -17,6 +17,11 @@ function(solobench_test_folder name folder)
     list(APPEND srcs ${CMAKE_CURRENT_SOURCE_DIR}/register_backends.cc)
   endif()
   add_executable(${name} ${srcs})
+  if(name MATCHES "^(core|robots)_tests$")
+    solobench_precompile(${name} GTEST)
+  else()
+    solobench_precompile(${name} EIGEN GTEST)
+  endif()
   target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     SOLOBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -9,6 +9,7 @@
 // above), scenarios first.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -47,6 +48,13 @@ std::string RowsText(const fs::path& store_file) {
     s << '\n';
   }
   return s.str();
+}
+
+// Characters on a line as a terminal shows them (UTF-8 continuation bytes take no column).
+size_t Columns(const std::string& line) {
+  return static_cast<size_t>(std::count_if(line.begin(), line.end(), [](char c) {
+    return (static_cast<unsigned char>(c) & 0xC0) != 0x80;
+  }));
 }
 
 struct Golden {
@@ -90,6 +98,12 @@ TEST(Golden, EveryShippedScenarioGivesItsRecordedRows) {
         " --episodes 1 --set repeats=1 --set duration_s=2 --set metrics.steady_start_s=1 -j 2 > " +
         (tmp / "log").string() + " 2>&1";
     ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+    // the table printed after the run fits a 120-column terminal
+    std::ifstream log(tmp / "log");
+    for (std::string line; std::getline(log, line);)
+      if (line.rfind("|", 0) == 0) {
+        EXPECT_LE(Columns(line), 120u) << line;
+      }
     const std::string rows = RowsText(out / "results.sqlite");
     const size_t n = std::count(rows.begin(), rows.end(), '\n');
     const std::string digest = solobench::core::HashHex(rows);

@@ -110,7 +110,7 @@ TEST(Outputs, TheConsoleTableFitsATerminalAndNamesTheSummaryMetrics) {
   context.scenarios[0].summary_metrics = {"forward_speed_error_m_s", "yaw_rate_error_rad_s"};
   std::vector<metrics::EpisodeRecord> records = reports::fixtures::Records();
   for (auto& r : records) {
-    r.condition_label = "push=0.5 friction=1.25 step=0.0275";  // a long sweep label
+    r.condition_label = r.condition_label + " friction=1.25 step=0.0275";  // a long sweep label
     r.metrics["forward_speed_error_m_s"] = 0.0123;
     r.metrics["yaw_rate_error_rad_s"] = 0.0456;
     r.metrics["turning_radius_m"] = 1.5;
@@ -118,10 +118,15 @@ TEST(Outputs, TheConsoleTableFitsATerminalAndNamesTheSummaryMetrics) {
   std::ostringstream console;
   WriteOutputs(records, context, req, console);
   EXPECT_LE(WidestLine(console.str()), 120u) << console.str();
-  EXPECT_NE(console.str().find("forward_speed_error_m_s"), std::string::npos);
-  EXPECT_NE(console.str().find("yaw_rate_error_rad_s"), std::string::npos);
-  EXPECT_EQ(console.str().find("turning_radius_m"), std::string::npos) << "not a summary metric";
+  EXPECT_NE(console.str().find("| forward_speed_error |"), std::string::npos);
+  EXPECT_NE(console.str().find("forward_speed_error m/s (lower is better)"), std::string::npos);
+  EXPECT_NE(console.str().find(" 0.0123 ± 0 |"), std::string::npos) << "three digits";
+  EXPECT_EQ(console.str().find("turning_radius"), std::string::npos) << "not a summary metric";
   EXPECT_NE(console.str().find("95 % CI"), std::string::npos);
+  // what every row shares is said once: the scenario, the variant and the gait
+  EXPECT_NE(console.str().find("All rows: scenario push_sweep, variant default, gait trot, 6 "
+                               "episodes."),
+            std::string::npos);
 }
 
 TEST(Outputs, SummaryMetricsAreTheScenariosInOrderEachOnce) {
