@@ -12,12 +12,12 @@
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 #include <btBulletCollisionCommon.h>
 
-#include <Eigen/Eigenvalues>
 #include <cmath>
 #include <map>
 #include <stdexcept>
 
 #include "harness/sim/bullet_convert.h"
+#include "harness/sim/merged_bodies.h"
 #include "harness/sim/terrain_collision.h"
 
 namespace solobench::sim {
@@ -27,15 +27,9 @@ namespace solobench::sim {
 constexpr int kGroundGroup = 1;
 constexpr int kRobotGroup = 2;
 
-// One Bullet body: a model link that starts at the root or at a simulated revolute joint, plus
-// every link hanging below it through fixed or locked joints (merged: fewer Featherstone links
-// is faster and exactly equivalent for rigid attachments).
-struct World::Body {
-  int first_link = -1;  // model link whose frame is the body frame L
-  int parent_body = -1;
-  Eigen::Isometry3d X_LB = Eigen::Isometry3d::Identity();  // COM principal frame in L (merged)
-  double mass_kg = 0;
-  Eigen::Vector3d inertia_B = Eigen::Vector3d::Zero();
+// One Bullet body (see merged_bodies.h) and its collision objects.
+struct World::Body : MergedBody {
+  explicit Body(const MergedBody& merged) : MergedBody(merged) {}
   btMultiBodyLinkCollider* collider = nullptr;
   btCompoundShape* shape = nullptr;
   std::vector<int> child_shape_link;  // compound child index -> model link
@@ -67,6 +61,19 @@ struct World::Impl {
       for (auto* o : ground->objects()) world.removeCollisionObject(o);
     if (mb) world.removeMultiBody(mb.get());
   }
+
+  // The construction steps, in the order World::World takes them. First the merged bodies,
+  // their collision fields still empty.
+  void TakeBodies(BodyPartition partition);
+  // The multibody (base = body 0, links = the other bodies in order), added to the world.
+  void BuildMultiBody(const std::vector<LinkModel>& links, const WorldOptions& options);
+  // One compound collider per body that has collision shapes.
+  void AddColliders(const std::vector<LinkModel>& links);
+  // Joint limits and friction as constraints; returns each joint's dof (-1 when locked).
+  std::vector<int> AddJointConstraints(const RobotModel& model, const std::vector<bool>& locked,
+                                       double physics_dt_s);
+  // `terrain` must outlive the world: Bullet keeps pointers into it.
+  void AddGround(const HeightField& terrain, const TerrainSpec& spec, const WorldOptions& options);
 };
 
 namespace {
@@ -83,13 +90,129 @@ btCollisionShape* MakeShape(const Primitive& p) {
   return nullptr;
 }
 
-Eigen::Matrix3d Skew(const Eigen::Vector3d& v) {
-  Eigen::Matrix3d S;
-  S << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
-  return S;
+// Which joints the variant welds, at which angle, and which it leaves undriven.
+struct JointModes {
+  std::vector<bool> locked;          // per model link
+  std::vector<double> locked_angle;  // per model link, rad
+  std::vector<bool> passive;         // per joint of joint_order
+};
+
+JointModes ReadJointModes(const RobotModel& model, const robots::VariantSpec& variant) {
+  const size_t nl = model.links.size();
+  JointModes out{std::vector<bool>(nl, false), std::vector<double>(nl, 0.0),
+                 std::vector<bool>(model.joints.size(), false)};
+  for (const auto& [name, ov] : variant.joints) {
+    const int j = model.JointIndex(name);
+    if (j < 0)
+      throw std::runtime_error("variant '" + variant.name + "' names unknown joint " + name);
+    if (ov.mode == robots::JointMode::kLocked) {
+      out.locked[model.joints[j].link] = true;
+      out.locked_angle[model.joints[j].link] = ov.locked_angle_rad;
+    }
+    out.passive[j] = ov.mode == robots::JointMode::kPassive;
+  }
+  return out;
 }
 
 }  // namespace
+
+void World::Impl::TakeBodies(BodyPartition partition) {
+  for (const MergedBody& b : partition.bodies) bodies.emplace_back(b);
+  link_body = std::move(partition.link_body);
+  X_BodyL = std::move(partition.X_BodyL);
+}
+
+void World::Impl::BuildMultiBody(const std::vector<LinkModel>& links, const WorldOptions& options) {
+  const int nb = static_cast<int>(bodies.size());
+  mb = std::make_unique<btMultiBody>(nb - 1, bodies[0].mass_kg, ToBt(bodies[0].inertia_B), false,
+                                     false);
+  for (int b = 1; b < nb; ++b) {
+    const Body& body = bodies[b];
+    const Body& parent = bodies[body.parent_body];
+    const LinkModel& l = links[body.first_link];
+    const Eigen::Isometry3d X_BpJ = parent.X_LB.inverse() * X_BodyL[l.parent] * l.X_PL_zero;
+    const Eigen::Isometry3d X_BcJ = body.X_LB.inverse();
+    const Eigen::Quaterniond q_BcBp(X_BcJ.linear() * X_BpJ.linear().transpose());
+    mb->setupRevolute(b - 1, body.mass_kg, ToBt(body.inertia_B), body.parent_body - 1, ToBt(q_BcBp),
+                      ToBt(Eigen::Vector3d(X_BcJ.linear() * l.axis_L)), ToBt(X_BpJ.translation()),
+                      ToBt(Eigen::Vector3d(-X_BcJ.translation())), true);
+  }
+  mb->setLinearDamping(0);  // Bullet's default 0.04 would be an unmodelled drag
+  mb->setAngularDamping(0);
+  mb->setHasSelfCollision(false);
+  mb->setCanSleep(false);
+  mb->setUseGyroTerm(true);
+  mb->setMaxCoordinateVelocity(1000);  // divergence is detected by termination, not clamped
+  mb->finalizeMultiDof();
+  world.addMultiBody(mb.get());
+  world.setGravity(ToBt(options.gravity_W));
+  world.getSolverInfo().m_numIterations = options.solver_iterations;
+}
+
+void World::Impl::AddColliders(const std::vector<LinkModel>& links) {
+  // children posed in the body's COM frame
+  const int nl = static_cast<int>(links.size());
+  const int nb = static_cast<int>(bodies.size());
+  for (int b = 0; b < nb; ++b) {
+    Body& body = bodies[b];
+    auto compound = std::make_unique<btCompoundShape>(false);
+    for (int i = 0; i < nl; ++i) {
+      if (link_body[i] != b) continue;
+      for (const Primitive& p : links[i].collisions) {
+        shapes.emplace_back(MakeShape(p));
+        compound->addChildShape(ToBt(body.X_LB.inverse() * X_BodyL[i] * p.X_LS),
+                                shapes.back().get());
+        body.child_shape_link.push_back(i);
+      }
+    }
+    if (compound->getNumChildShapes() == 0) continue;
+    body.shape = compound.get();
+    auto col = std::make_unique<btMultiBodyLinkCollider>(mb.get(), b - 1);
+    col->setCollisionShape(compound.get());
+    col->setFriction(1.0);  // Bullet multiplies coefficients: the ground carries the episode's
+    col->setRestitution(1.0);
+    shapes.push_back(std::move(compound));
+    if (b == 0)
+      mb->setBaseCollider(col.get());
+    else
+      mb->getLink(b - 1).m_collider = col.get();
+    world.addCollisionObject(col.get(), kRobotGroup, kGroundGroup);
+    collider_body[col.get()] = b;
+    body.collider = col.get();
+    colliders.push_back(std::move(col));
+  }
+}
+
+std::vector<int> World::Impl::AddJointConstraints(const RobotModel& model,
+                                                  const std::vector<bool>& locked,
+                                                  double physics_dt_s) {
+  // limits as solver constraints, Coulomb friction as an implicit velocity motor
+  std::vector<int> joint_dof(model.joints.size(), -1);
+  for (size_t j = 0; j < model.joints.size(); ++j) {
+    const JointModel& jm = model.joints[j];
+    if (locked[jm.link]) continue;
+    const int dof = link_body[jm.link] - 1;
+    joint_dof[j] = dof;
+    const LinkModel& l = model.links[jm.link];
+    if (std::isfinite(l.lower_rad) && std::isfinite(l.upper_rad)) {
+      constraints.push_back(std::make_unique<btMultiBodyJointLimitConstraint>(
+          mb.get(), dof, l.lower_rad, l.upper_rad));
+    }
+    if (jm.actuator.friction_Nm > 0) {
+      constraints.push_back(std::make_unique<btMultiBodyJointMotor>(
+          mb.get(), dof, 0.0, jm.actuator.friction_Nm * physics_dt_s));
+    }
+  }
+  for (auto& c : constraints) world.addMultiBodyConstraint(c.get());
+  return joint_dof;
+}
+
+void World::Impl::AddGround(const HeightField& terrain, const TerrainSpec& spec,
+                            const WorldOptions& options) {
+  ground = std::make_unique<TerrainCollision>(terrain, spec);
+  ground->SetContact(options.friction, options.restitution);
+  for (auto* o : ground->objects()) world.addCollisionObject(o, kGroundGroup, -1);
+}
 
 World::World(const RobotModel& model, const WorldOptions& options, const TerrainSpec& terrain_spec,
              const HeightField& terrain)
@@ -97,189 +220,24 @@ World::World(const RobotModel& model, const WorldOptions& options, const Terrain
   if (!(options.physics_dt_s > 0 && options.physics_dt_s <= 0.01))
     throw std::invalid_argument("physics_dt_s must be in (0, 0.01], got " +
                                 std::to_string(options.physics_dt_s));
-  const robots::VariantSpec& variant = model.spec.Variant(options.variant);
+  const JointModes modes = ReadJointModes(model, model.spec.Variant(options.variant));
+  BodyPartition partition = PartitionLinks(model.links, modes.locked, modes.locked_angle);
+  SetMassProperties(model, options.added_base_mass_kg, options.base_com_shift_m, partition);
   Impl& im = *impl_;
-  const auto& links = model.links;
-  const int nl = static_cast<int>(links.size());
-
-  // which joints the variant welds, at which angle
-  std::vector<bool> locked(nl, false);
-  std::vector<double> locked_angle(nl, 0.0);
-  std::vector<bool> passive(model.joints.size(), false);
-  for (const auto& [name, ov] : variant.joints) {
-    const int j = model.JointIndex(name);
-    if (j < 0)
-      throw std::runtime_error("variant '" + variant.name + "' names unknown joint " + name);
-    if (ov.mode == robots::JointMode::kLocked) {
-      locked[model.joints[j].link] = true;
-      locked_angle[model.joints[j].link] = ov.locked_angle_rad;
-    }
-    passive[j] = ov.mode == robots::JointMode::kPassive;
-  }
-
-  // group model links into bodies; links are ordered parents first
-  im.link_body.assign(nl, -1);
-  im.X_BodyL.assign(nl, Eigen::Isometry3d::Identity());
-  for (int i = 0; i < nl; ++i) {
-    const LinkModel& l = links[i];
-    const bool starts_body = l.parent < 0 || (l.joint_type == JointType::kRevolute && !locked[i]);
-    if (starts_body) {
-      Body b;
-      b.first_link = i;
-      b.parent_body = l.parent < 0 ? -1 : im.link_body[l.parent];
-      im.link_body[i] = static_cast<int>(im.bodies.size());
-      im.bodies.push_back(b);
-    } else {
-      Eigen::Isometry3d X_PL = l.X_PL_zero;
-      if (locked[i]) X_PL.rotate(Eigen::AngleAxisd(locked_angle[i], l.axis_L));
-      im.link_body[i] = im.link_body[l.parent];
-      im.X_BodyL[i] = im.X_BodyL[l.parent] * X_PL;
-    }
-  }
-
-  // composite mass, COM and inertia of each body in its frame L, then principal axes
-  for (size_t b = 0; b < im.bodies.size(); ++b) {
-    Body& body = im.bodies[b];
-    double m = 0;
-    Eigen::Vector3d mc = Eigen::Vector3d::Zero();
-    for (int i = 0; i < nl; ++i) {
-      if (im.link_body[i] != static_cast<int>(b)) continue;
-      m += links[i].mass_kg;
-      mc += links[i].mass_kg * (im.X_BodyL[i] * links[i].X_LB).translation();
-    }
-    Eigen::Vector3d com = mc / m;
-    Eigen::Matrix3d I = Eigen::Matrix3d::Zero();
-    for (int i = 0; i < nl; ++i) {
-      if (im.link_body[i] != static_cast<int>(b)) continue;
-      const Eigen::Isometry3d X = im.X_BodyL[i] * links[i].X_LB;
-      const Eigen::Vector3d d = X.translation() - com;
-      I += X.linear() * links[i].inertia_B.asDiagonal() * X.linear().transpose() -
-           links[i].mass_kg * Skew(d) * Skew(d);
-    }
-    if (b == 0) {
-      // legged_gym's randomization: extra payload mass and a COM shift, inertia unchanged
-      m += options.added_base_mass_kg;
-      com += options.base_com_shift_m;
-      if (!(m > 0))
-        throw std::invalid_argument("added_base_mass_kg leaves a non-positive base mass");
-    } else {
-      // armature (reflected rotor inertia) as extra inertia about the joint axis: btMultiBody
-      // has no joint-space armature; this gets the joint's own inertia right, at the cost of a
-      // small over-count in the coupling with the parent's rotation
-      const int first = body.first_link;
-      const int j = [&] {
-        for (size_t k = 0; k < model.joints.size(); ++k)
-          if (model.joints[k].link == first) return static_cast<int>(k);
-        return -1;
-      }();
-      if (j >= 0) {
-        const Eigen::Vector3d a = links[first].axis_L;
-        I += model.joints[j].actuator.armature_kg_m2 * a * a.transpose();
-      }
-    }
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(I);
-    Eigen::Matrix3d R = eig.eigenvectors();
-    if (R.determinant() < 0) R.col(2) = -R.col(2);
-    body.mass_kg = m;
-    body.inertia_B = eig.eigenvalues().cwiseMax(1e-9);
-    body.X_LB.setIdentity();
-    body.X_LB.linear() = R;
-    body.X_LB.translation() = com;
-  }
-
-  // the multibody: base = body 0, links = the other bodies in order
-  const int nb = static_cast<int>(im.bodies.size());
-  im.mb = std::make_unique<btMultiBody>(nb - 1, im.bodies[0].mass_kg, ToBt(im.bodies[0].inertia_B),
-                                        false, false);
-  for (int b = 1; b < nb; ++b) {
-    const Body& body = im.bodies[b];
-    const Body& parent = im.bodies[body.parent_body];
-    const LinkModel& l = links[body.first_link];
-    const Eigen::Isometry3d X_BpJ = parent.X_LB.inverse() * im.X_BodyL[l.parent] * l.X_PL_zero;
-    const Eigen::Isometry3d X_BcJ = body.X_LB.inverse();
-    const Eigen::Quaterniond q_BcBp(X_BcJ.linear() * X_BpJ.linear().transpose());
-    im.mb->setupRevolute(b - 1, body.mass_kg, ToBt(body.inertia_B), body.parent_body - 1,
-                         ToBt(q_BcBp), ToBt(Eigen::Vector3d(X_BcJ.linear() * l.axis_L)),
-                         ToBt(X_BpJ.translation()), ToBt(Eigen::Vector3d(-X_BcJ.translation())),
-                         true);
-  }
-  im.mb->setLinearDamping(0);  // Bullet's default 0.04 would be an unmodelled drag
-  im.mb->setAngularDamping(0);
-  im.mb->setHasSelfCollision(false);
-  im.mb->setCanSleep(false);
-  im.mb->setUseGyroTerm(true);
-  im.mb->setMaxCoordinateVelocity(1000);  // divergence is detected by termination, not clamped
-  im.mb->finalizeMultiDof();
-  im.world.addMultiBody(im.mb.get());
-  im.world.setGravity(ToBt(options.gravity_W));
-  im.world.getSolverInfo().m_numIterations = options.solver_iterations;
-
-  // colliders: one compound per body, children posed in the body's COM frame
-  for (int b = 0; b < nb; ++b) {
-    Body& body = im.bodies[b];
-    auto compound = std::make_unique<btCompoundShape>(false);
-    for (int i = 0; i < nl; ++i) {
-      if (im.link_body[i] != b) continue;
-      for (const Primitive& p : links[i].collisions) {
-        im.shapes.emplace_back(MakeShape(p));
-        compound->addChildShape(ToBt(body.X_LB.inverse() * im.X_BodyL[i] * p.X_LS),
-                                im.shapes.back().get());
-        body.child_shape_link.push_back(i);
-      }
-    }
-    if (compound->getNumChildShapes() == 0) continue;
-    body.shape = compound.get();
-    auto col = std::make_unique<btMultiBodyLinkCollider>(im.mb.get(), b - 1);
-    col->setCollisionShape(compound.get());
-    col->setFriction(1.0);  // Bullet multiplies coefficients: the ground carries the episode's
-    col->setRestitution(1.0);
-    im.shapes.push_back(std::move(compound));
-    if (b == 0)
-      im.mb->setBaseCollider(col.get());
-    else
-      im.mb->getLink(b - 1).m_collider = col.get();
-    im.world.addCollisionObject(col.get(), kRobotGroup, kGroundGroup);
-    im.collider_body[col.get()] = b;
-    body.collider = col.get();
-    im.colliders.push_back(std::move(col));
-  }
-
-  // joints: limits as solver constraints, Coulomb friction as an implicit velocity motor
-  joint_dof_.assign(model.joints.size(), -1);
-  for (size_t j = 0; j < model.joints.size(); ++j) {
-    const JointModel& jm = model.joints[j];
-    if (locked[jm.link]) continue;
-    const int dof = im.link_body[jm.link] - 1;
-    joint_dof_[j] = dof;
-    const LinkModel& l = links[jm.link];
-    if (std::isfinite(l.lower_rad) && std::isfinite(l.upper_rad)) {
-      im.constraints.push_back(std::make_unique<btMultiBodyJointLimitConstraint>(
-          im.mb.get(), dof, l.lower_rad, l.upper_rad));
-    }
-    if (jm.actuator.friction_Nm > 0) {
-      im.constraints.push_back(std::make_unique<btMultiBodyJointMotor>(
-          im.mb.get(), dof, 0.0, jm.actuator.friction_Nm * options.physics_dt_s));
-    }
-  }
-  for (auto& c : im.constraints) im.world.addMultiBodyConstraint(c.get());
-  passive_ = passive;
+  im.TakeBodies(std::move(partition));
+  im.BuildMultiBody(model.links, options);
+  im.AddColliders(model.links);
+  joint_dof_ = im.AddJointConstraints(model, modes.locked, options.physics_dt_s);
+  passive_ = modes.passive;
   locked_rad_.assign(model.joints.size(), 0.0);
   for (size_t j = 0; j < model.joints.size(); ++j)
-    locked_rad_[j] = locked_angle[model.joints[j].link];
-
-  im.ground = std::make_unique<TerrainCollision>(terrain_, terrain_spec);
-  im.ground->SetContact(options.friction, options.restitution);
-  for (auto* o : im.ground->objects()) im.world.addCollisionObject(o, kGroundGroup, -1);
-
+    locked_rad_[j] = modes.locked_angle[model.joints[j].link];
+  im.AddGround(terrain_, terrain_spec, options);  // the member copy: it lives as long as im
   commands_.assign(model.joints.size(), JointCommand{});
   tau_ = Eigen::VectorXd::Zero(model.num_dofs());
 }
 
 World::~World() = default;
-
-}  // namespace solobench::sim
-
-namespace solobench::sim {
 
 void World::Reset(const Eigen::Isometry3d& X_WR, const Eigen::Vector3d& v_WB_W,
                   const Eigen::Vector3d& w_WB_W, const Eigen::VectorXd& q,
