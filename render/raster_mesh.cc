@@ -1,6 +1,8 @@
 #include "render/raster_mesh.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <utility>
 
 namespace solobench::render::internal {
@@ -96,6 +98,28 @@ Eigen::Matrix4f ModelMatrix(const ScenePrimitive& p) {
   Eigen::Matrix4d m = p.X_WS.matrix();
   m.block<3, 3>(0, 0) = p.X_WS.linear() * scale.asDiagonal();
   return m.cast<float>();
+}
+
+std::vector<float> PackTerrain(const TerrainMesh& t) {
+  std::vector<float> packed(t.vertices.size() * 6);
+  for (size_t i = 0; i < t.vertices.size(); ++i) {
+    std::memcpy(&packed[3 * i], t.vertices[i].data(), 12);
+    std::memcpy(&packed[3 * (t.vertices.size() + i)], t.normals[i].data(), 12);
+  }
+  return packed;
+}
+
+Eigen::Vector2f HeightRange(const TerrainMesh& t) {
+  float lo = t.vertices.front().z(), hi = lo;
+  for (const auto& v : t.vertices) {
+    lo = std::min(lo, v.z());
+    hi = std::max(hi, v.z());
+  }
+  if (hi - lo < 0.01f) {
+    lo -= 0.005f;
+    hi += 0.005f;
+  }
+  return Eigen::Vector2f(lo, hi);
 }
 
 }  // namespace solobench::render::internal

@@ -1,6 +1,7 @@
 // Internal to solobench_render (not for other targets): the Rasterizer's unit meshes, built on
 // the CPU and uploaded once per context, and the model matrix that scales one to a primitive.
-// Kept apart from the GL code so the geometry can be checked without a context.
+// Also the terrain mesh's buffer layout and height range. Kept apart from the GL code so the
+// geometry can be checked without a context.
 #pragma once
 
 #include <Eigen/Core>
@@ -31,5 +32,13 @@ Mesh CylinderMesh(int slices);
 
 // the model matrix of a primitive: its pose times the scale of the unit mesh
 Eigen::Matrix4f ModelMatrix(const ScenePrimitive& p);
+
+// the terrain's vertex buffer: every position (x, y, z), then every normal, in two ranges of
+// 3·nv floats; t.normals must be as many as t.vertices
+std::vector<float> PackTerrain(const TerrainMesh& t);
+
+// the lowest and highest vertex z, m, for height shading; widened by 5 mm each way when they
+// lie closer than 1 cm, so a flat field does not divide by zero. t.vertices must not be empty.
+Eigen::Vector2f HeightRange(const TerrainMesh& t);
 
 }  // namespace solobench::render::internal
