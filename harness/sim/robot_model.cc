@@ -6,7 +6,6 @@
 #include <Eigen/Eigenvalues>
 #include <cmath>
 #include <fstream>
-#include <functional>
 #include <limits>
 #include <mutex>
 #include <sstream>
@@ -100,6 +99,99 @@ void SetInertia(const urdf::Inertial& in, LinkModel& link) {
   link.X_LB.linear() = X_LI.linear() * R_IB;
 }
 
+// The joint type, axis and limits of a link's parent joint.
+void SetParentJoint(const urdf::Joint& j, const std::string& file, LinkModel& m) {
+  const std::string jwhere = file + ": joint '" + j.name + "'";
+  m.joint_name = j.name;
+  m.X_PL_zero = ToIsometry(j.parent_to_joint_origin_transform);
+  switch (j.type) {
+    case urdf::Joint::REVOLUTE:
+    case urdf::Joint::CONTINUOUS: {
+      m.joint_type = JointType::kRevolute;
+      Eigen::Vector3d a(j.axis.x, j.axis.y, j.axis.z);
+      if (a.norm() < 1e-9) throw std::runtime_error(jwhere + ": zero <axis>");
+      m.axis_L = a.normalized();
+      m.continuous = j.type == urdf::Joint::CONTINUOUS;
+      const double inf = std::numeric_limits<double>::infinity();
+      m.lower_rad = m.continuous || !j.limits ? -inf : j.limits->lower;
+      m.upper_rad = m.continuous || !j.limits ? inf : j.limits->upper;
+      break;
+    }
+    case urdf::Joint::FIXED:
+      m.joint_type = JointType::kFixed;
+      break;
+    default:
+      throw std::runtime_error(jwhere +
+                               ": unsupported joint type (allowed: revolute, "
+                               "continuous, fixed)");
+  }
+}
+
+// One URDF link as a LinkModel: inertia, shapes and the joint from its parent.
+LinkModel ReadLink(const urdf::Link& link, int parent, const std::string& file) {
+  const std::string where = file + ": link '" + link.name + "'";
+  LinkModel m;
+  m.name = link.name;
+  m.parent = parent;
+  if (!link.inertial) throw std::runtime_error(where + " has no <inertial>");
+  if (!(link.inertial->mass > 0))
+    throw std::runtime_error(where + ": <mass value> must be > 0, got " +
+                             std::to_string(link.inertial->mass));
+  SetInertia(*link.inertial, m);
+  if (m.inertia_B.minCoeff() < 0)
+    throw std::runtime_error(where + ": inertia tensor is not positive semi-definite");
+  for (const auto& c : link.collision_array)
+    if (c && c->geometry) m.collisions.push_back(ToPrimitive(*c->geometry, c->origin, where));
+  for (const auto& v : link.visual_array) {
+    if (!v || !v->geometry) continue;
+    Primitive p = ToPrimitive(*v->geometry, v->origin, where);
+    if (v->material)
+      p.rgba = {v->material->color.r, v->material->color.g, v->material->color.b,
+                v->material->color.a};
+    m.visuals.push_back(p);
+  }
+  if (const auto& j = link.parent_joint) SetParentJoint(*j, file, m);
+  return m;
+}
+
+// Appends `link` and, depth first, everything below it: parents before children.
+void AddLinkTree(const urdf::LinkConstSharedPtr& link, int parent, const std::string& file,
+                 RobotModel& model) {
+  LinkModel m = ReadLink(*link, parent, file);
+  const int index = static_cast<int>(model.links.size());
+  model.links.push_back(std::move(m));
+  for (const auto& child : link->child_links) AddLinkTree(child, index, file, model);
+}
+
+// The joints of spec.joint_order, each on the revolute link the URDF names it on.
+void AddJoints(const robots::RobotSpec& spec, const std::string& file, RobotModel& model) {
+  for (const auto& name : spec.joint_order) {
+    JointModel j;
+    j.name = name;
+    for (size_t i = 0; i < model.links.size(); ++i)
+      if (model.links[i].joint_name == name) j.link = static_cast<int>(i);
+    if (j.link < 0)
+      throw std::runtime_error(file + ": joint '" + name + "' of " +
+                               (spec.dir / "robot.json").string() +
+                               " joint_order is not in the URDF");
+    if (model.links[j.link].joint_type != JointType::kRevolute)
+      throw std::runtime_error(file + ": joint '" + name + "' in joint_order is not revolute");
+    j.actuator = spec.actuators.at(name);
+    j.default_rad = spec.default_pose_rad.at(name);
+    model.joints.push_back(j);
+  }
+}
+
+// The index of a link robot.json names (`what`: "foot", ...); throws when the URDF lacks it.
+int SpecLinkIndex(const RobotModel& model, const std::string& name, const char* what,
+                  const std::string& file) {
+  const int i = model.LinkIndex(name);
+  if (i < 0)
+    throw std::runtime_error((model.spec.dir / "robot.json").string() + ": " + what + " link '" +
+                             name + "' is not in " + file);
+  return i;
+}
+
 }  // namespace
 
 double RobotModel::TotalMass() const {
@@ -146,60 +238,7 @@ RobotModel BuildRobotModel(const robots::RobotSpec& spec) {
 
   // every link must hang off the single root; urdfdom rejects two roots, but a link can also
   // be named by no joint at all when it is the only one besides the root
-  std::function<void(const urdf::LinkConstSharedPtr&, int)> add =
-      [&](const urdf::LinkConstSharedPtr& link, int parent) {
-        const std::string where = file + ": link '" + link->name + "'";
-        LinkModel m;
-        m.name = link->name;
-        m.parent = parent;
-        if (!link->inertial) throw std::runtime_error(where + " has no <inertial>");
-        if (!(link->inertial->mass > 0))
-          throw std::runtime_error(where + ": <mass value> must be > 0, got " +
-                                   std::to_string(link->inertial->mass));
-        SetInertia(*link->inertial, m);
-        if (m.inertia_B.minCoeff() < 0)
-          throw std::runtime_error(where + ": inertia tensor is not positive semi-definite");
-        for (const auto& c : link->collision_array)
-          if (c && c->geometry) m.collisions.push_back(ToPrimitive(*c->geometry, c->origin, where));
-        for (const auto& v : link->visual_array) {
-          if (!v || !v->geometry) continue;
-          Primitive p = ToPrimitive(*v->geometry, v->origin, where);
-          if (v->material)
-            p.rgba = {v->material->color.r, v->material->color.g, v->material->color.b,
-                      v->material->color.a};
-          m.visuals.push_back(p);
-        }
-        if (const auto& j = link->parent_joint) {
-          const std::string jwhere = file + ": joint '" + j->name + "'";
-          m.joint_name = j->name;
-          m.X_PL_zero = ToIsometry(j->parent_to_joint_origin_transform);
-          switch (j->type) {
-            case urdf::Joint::REVOLUTE:
-            case urdf::Joint::CONTINUOUS: {
-              m.joint_type = JointType::kRevolute;
-              Eigen::Vector3d a(j->axis.x, j->axis.y, j->axis.z);
-              if (a.norm() < 1e-9) throw std::runtime_error(jwhere + ": zero <axis>");
-              m.axis_L = a.normalized();
-              m.continuous = j->type == urdf::Joint::CONTINUOUS;
-              const double inf = std::numeric_limits<double>::infinity();
-              m.lower_rad = m.continuous || !j->limits ? -inf : j->limits->lower;
-              m.upper_rad = m.continuous || !j->limits ? inf : j->limits->upper;
-              break;
-            }
-            case urdf::Joint::FIXED:
-              m.joint_type = JointType::kFixed;
-              break;
-            default:
-              throw std::runtime_error(jwhere +
-                                       ": unsupported joint type (allowed: revolute, "
-                                       "continuous, fixed)");
-          }
-        }
-        const int index = static_cast<int>(model.links.size());
-        model.links.push_back(std::move(m));
-        for (const auto& child : link->child_links) add(child, index);
-      };
-  add(urdf->getRoot(), -1);
+  AddLinkTree(urdf->getRoot(), -1, file, model);
   if (model.links.size() != urdf->links_.size()) {
     for (const auto& [name, link] : urdf->links_)
       if (model.LinkIndex(name) < 0)
@@ -208,31 +247,11 @@ RobotModel BuildRobotModel(const robots::RobotSpec& spec) {
                                  "'");
   }
 
-  for (const auto& name : spec.joint_order) {
-    JointModel j;
-    j.name = name;
-    for (size_t i = 0; i < model.links.size(); ++i)
-      if (model.links[i].joint_name == name) j.link = static_cast<int>(i);
-    if (j.link < 0)
-      throw std::runtime_error(file + ": joint '" + name + "' of " +
-                               (spec.dir / "robot.json").string() +
-                               " joint_order is not in the URDF");
-    if (model.links[j.link].joint_type != JointType::kRevolute)
-      throw std::runtime_error(file + ": joint '" + name + "' in joint_order is not revolute");
-    j.actuator = spec.actuators.at(name);
-    j.default_rad = spec.default_pose_rad.at(name);
-    model.joints.push_back(j);
-  }
-  auto link_index = [&](const std::string& name, const char* what) {
-    const int i = model.LinkIndex(name);
-    if (i < 0)
-      throw std::runtime_error((spec.dir / "robot.json").string() + ": " + what + " link '" + name +
-                               "' is not in " + file);
-    return i;
-  };
-  for (const auto& f : spec.feet) model.foot_links.push_back(link_index(f.link, "foot"));
+  AddJoints(spec, file, model);
+  for (const auto& f : spec.feet)
+    model.foot_links.push_back(SpecLinkIndex(model, f.link, "foot", file));
   for (const auto& t : spec.termination_contact_links)
-    model.termination_links.push_back(link_index(t, "termination contact"));
+    model.termination_links.push_back(SpecLinkIndex(model, t, "termination contact", file));
   return model;
 }
 
