@@ -50,6 +50,7 @@ struct Tile {
   int n = 0;
   std::vector<double> h;
   double& at(int i, int j) { return h[static_cast<size_t>(j) * n + i]; }
+  double at(int i, int j) const { return h[static_cast<size_t>(j) * n + i]; }
 };
 
 void GenerateUneven(const TerrainSpec& spec, core::Rng& rng, Tile& tile, TerrainInfo& info) {
@@ -311,17 +312,10 @@ double HeightField::HeightAt(double x_m, double y_m) const {
   return h00 + fy * (h01 - h00) + fx * (h11 - h01);
 }
 
-HeightField GenerateTerrain(const TerrainSpec& spec, core::Rng& rng, TerrainInfo* info_out) {
-  ValidateTerrainSpec(spec);
-  TerrainInfo info;
-  info.kind = spec.kind;
-  HeightField field;
-  field.cell_m = spec.horizontal_scale_m;
-  if (spec.kind == TerrainKind::kFlat) {
-    if (info_out) *info_out = info;
-    return field;
-  }
+namespace {
 
+// The tile of spec's kind (not flat), all heights tile-local.
+Tile GenerateTile(const TerrainSpec& spec, core::Rng& rng, TerrainInfo& info) {
   Tile tile;
   tile.n = TileSamples(spec);
   tile.h.assign(static_cast<size_t>(tile.n) * tile.n, 0.0);
@@ -341,9 +335,11 @@ HeightField GenerateTerrain(const TerrainSpec& spec, core::Rng& rng, TerrainInfo
     case TerrainKind::kFlat:
       break;
   }
+  return tile;
+}
 
-  // place the tile in the bordered field, its centre sample at the world origin
-  const int border = PyInt(spec.border_m / spec.horizontal_scale_m);
+// Places the tile in the bordered field, its centre sample at the world origin.
+void PlaceTile(const Tile& tile, int border, HeightField& field) {
   const int n = tile.n;
   field.nx = field.ny = n + 2 * border;
   const int centre = border + n / 2;
@@ -355,10 +351,13 @@ HeightField GenerateTerrain(const TerrainSpec& spec, core::Rng& rng, TerrainInfo
   const auto [lo, hi] = std::minmax_element(field.heights_m.begin(), field.heights_m.end());
   field.min_height_m = *lo;
   field.max_height_m = *hi;
+}
 
-  // tile-local records to field indices and world coordinates
+// Moves info's tile-local records to field indices and world coordinates.
+void PlaceRecords(const TerrainSpec& spec, const Tile& tile, int border, const HeightField& field,
+                  TerrainInfo& info) {
   info.tile_ix0 = info.tile_iy0 = border;
-  info.tile_samples = n;
+  info.tile_samples = tile.n;
   const double x0 = field.X(border);  // world x (and y) of the tile's first sample
   for (TerrainRect& r : info.rects) {
     r.ix0 += border;
@@ -379,10 +378,14 @@ HeightField GenerateTerrain(const TerrainSpec& spec, core::Rng& rng, TerrainInfo
   if (spec.kind == TerrainKind::kStairs) info.stair_first_riser_x_m += x0;
   std::set<double> used(tile.h.begin(), tile.h.end());
   info.levels_used_m.assign(used.begin(), used.end());
+}
 
-  // spawn: legged_gym's env origin is the tile centre with z the highest sample in the central
-  // 2 m square, tile samples [int((size/2 − 1)/hs), int((size/2 + 1)/hs)); ramp and stairs
-  // start in the middle of the run-up, with the same ±1 m window around it
+// The spawn point: legged_gym's env origin is the tile centre with z the highest sample in the
+// central 2 m square, tile samples [int((size/2 − 1)/hs), int((size/2 + 1)/hs)); ramp and
+// stairs start in the middle of the run-up, with the same ±1 m window around it. x0: world x
+// of the tile's first sample.
+void SetSpawn(const TerrainSpec& spec, const Tile& tile, double x0, TerrainInfo& info) {
+  const int n = tile.n;
   const double hs = spec.horizontal_scale_m;
   int si = n / 2;
   if (spec.kind == TerrainKind::kRamp || spec.kind == TerrainKind::kStairs) {
@@ -401,7 +404,25 @@ HeightField GenerateTerrain(const TerrainSpec& spec, core::Rng& rng, TerrainInfo
   info.spawn_z_m = i1 < i2 && j1 < j2 ? tile.at(i1, j1) : 0.0;  // np.max: may be < 0
   for (int j = j1; j < j2; ++j)
     for (int i = i1; i < i2; ++i) info.spawn_z_m = std::max(info.spawn_z_m, tile.at(i, j));
+}
 
+}  // namespace
+
+HeightField GenerateTerrain(const TerrainSpec& spec, core::Rng& rng, TerrainInfo* info_out) {
+  ValidateTerrainSpec(spec);
+  TerrainInfo info;
+  info.kind = spec.kind;
+  HeightField field;
+  field.cell_m = spec.horizontal_scale_m;
+  if (spec.kind == TerrainKind::kFlat) {
+    if (info_out) *info_out = info;
+    return field;
+  }
+  Tile tile = GenerateTile(spec, rng, info);
+  const int border = PyInt(spec.border_m / spec.horizontal_scale_m);
+  PlaceTile(tile, border, field);
+  PlaceRecords(spec, tile, border, field, info);
+  SetSpawn(spec, tile, field.X(border), info);
   if (info_out) *info_out = std::move(info);
   return field;
 }
