@@ -37,19 +37,27 @@ if(SOLOBENCH_PCH AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER
                                                               VERSION_LESS 13)
   add_compile_options(-Wno-stringop-overflow -Wno-array-bounds)
 endif()
+# Two precompiled headers for the whole build: one for the libraries (and the executable), one
+# with GoogleTest for the test binaries; every target reuses one of them, so each is compiled
+# once. A target compiled with other definitions still reuses it: the definitions that differ
+# (BT_USE_DOUBLE_PRECISION, ONNX_ML, SOLOBENCH_*) appear in none of these headers.
 function(solobench_precompile target)
   if(NOT SOLOBENCH_PCH)
     return()
   endif()
-  set(headers <algorithm> <functional> <map> <memory> <string> <vector> <nlohmann/json.hpp>)
-  if("EIGEN" IN_LIST ARGN)
-    list(APPEND headers <Eigen/Core> <Eigen/Geometry>)
-  endif()
   if("GTEST" IN_LIST ARGN)
-    list(APPEND headers <gtest/gtest.h>)
+    target_precompile_headers(${target} REUSE_FROM solobench_pch_tests)
+  else()
+    target_precompile_headers(${target} REUSE_FROM solobench_pch)
   endif()
-  target_precompile_headers(${target} PRIVATE ${headers})
 endfunction()
+if(SOLOBENCH_PCH)
+  set(SOLOBENCH_PCH_HEADERS <algorithm> <functional> <map> <memory> <string> <vector>
+                            <nlohmann/json.hpp> <Eigen/Core> <Eigen/Geometry>)
+  add_library(solobench_pch OBJECT cmake/pch.cc)
+  target_link_libraries(solobench_pch PRIVATE nlohmann_json::nlohmann_json Eigen3::Eigen)
+  target_precompile_headers(solobench_pch PRIVATE ${SOLOBENCH_PCH_HEADERS})
+endif()
 
 # Where robots/ lives in the source tree; the binary also accepts --robots-dir or
 # SOLOBENCH_ROBOTS_DIR so an installed copy can point elsewhere.

@@ -7,7 +7,7 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(PNG REQUIRED)
 file(GLOB RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 add_library(solobench_render ${RENDER_SOURCES})
-solobench_precompile(solobench_render EIGEN)
+solobench_precompile(solobench_render)
 target_include_directories(solobench_render PUBLIC ${PROJECT_SOURCE_DIR})
 # solobench_episode is defined after render/; CMake resolves the name at generate time
 target_link_libraries(solobench_render PUBLIC solobench_sim solobench_episode

@@ -6,9 +6,9 @@
 //   End()           once; the reporter finishes its output and flushes nothing it does not own.
 //
 // A reporter writes to a std::ostream it is given and never owns, so tests read a string and
-// the CLI can send each format to its own file. MultiReporter runs several at once. Calls out
-// of order throw std::logic_error: a report with a missing header or a table after the closing
-// brace is worse than a crash.
+// the CLI can send each format to its own file (run::WriteOutputs, one file per format of
+// reports/formats.h). Calls out of order throw std::logic_error: a report with a missing header or
+// a table after the closing brace is worse than a crash.
 #pragma once
 
 #include <cmath>
@@ -65,29 +65,6 @@ class Reporter {
  private:
   enum class State { kNew, kOpen, kEnded };
   State state_ = State::kNew;
-};
-
-// Forwards every call to each reporter in turn; does not own them.
-class MultiReporter : public Reporter {
- public:
-  explicit MultiReporter(std::vector<Reporter*> reporters) : reporters_(std::move(reporters)) {}
-
- protected:
-  void OnBegin(const RunContext& context) override {
-    for (auto* r : reporters_) r->Begin(context);
-  }
-  void OnAdd(const std::vector<AggregateRow>& rows, const std::string& title) override {
-    for (auto* r : reporters_) r->Add(rows, title);
-  }
-  void OnRecords(const std::vector<metrics::EpisodeRecord>& records) override {
-    for (auto* r : reporters_) r->AddRecords(records);
-  }
-  void OnEnd() override {
-    for (auto* r : reporters_) r->End();
-  }
-
- private:
-  std::vector<Reporter*> reporters_;
 };
 
 // --- number formatting shared by the formats ---

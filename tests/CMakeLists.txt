@@ -1,6 +1,13 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+if(SOLOBENCH_PCH)
+  add_library(solobench_pch_tests OBJECT ${PROJECT_SOURCE_DIR}/cmake/pch.cc)
+  target_link_libraries(solobench_pch_tests PRIVATE nlohmann_json::nlohmann_json Eigen3::Eigen
+                                                    GTest::gtest)
+  target_precompile_headers(solobench_pch_tests PRIVATE ${SOLOBENCH_PCH_HEADERS} <gtest/gtest.h>)
+endif()
+
 # One test binary per source folder; each *_test.cc in it mirrors a source file.
 function(solobench_test_folder name folder)
   file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cc)
@@ -17,10 +24,8 @@ function(solobench_test_folder name folder)
     list(APPEND srcs ${CMAKE_CURRENT_SOURCE_DIR}/register_backends.cc)
   endif()
   add_executable(${name} ${srcs})
-  if(name MATCHES "^(core|robots)_tests$")
+  if(NOT name MATCHES "^(core|robots)_tests$")  # these two see no Eigen
     solobench_precompile(${name} GTEST)
-  else()
-    solobench_precompile(${name} EIGEN GTEST)
   endif()
   target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE

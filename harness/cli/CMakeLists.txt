@@ -1,7 +1,7 @@
 # solobench_cli: the subcommands of the solobench executable.
 file(GLOB CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 add_library(solobench_cli ${CLI_SOURCES})
-solobench_precompile(solobench_cli EIGEN)
+solobench_precompile(solobench_cli)
 target_include_directories(solobench_cli PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(solobench_cli PUBLIC solobench_sim solobench_episode solobench_metrics
                                       solobench_reports CLI11::CLI11 Threads::Threads)

@@ -2,6 +2,5 @@
 # them: the episode status, the RNG and content hashes, and the strict JSON reader.
 file(GLOB CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 add_library(solobench_core ${CORE_SOURCES})
-solobench_precompile(solobench_core)
 target_include_directories(solobench_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(solobench_core PUBLIC nlohmann_json::nlohmann_json)

@@ -5,7 +5,7 @@ find_package(Protobuf REQUIRED)
 find_package(ONNX REQUIRED)
 file(GLOB POLICY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 add_library(solobench_policy ${POLICY_SOURCES})
-solobench_precompile(solobench_policy EIGEN)
+solobench_precompile(solobench_policy)
 target_include_directories(solobench_policy PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(solobench_policy PUBLIC solobench_episode solobench_metrics onnx_proto
                                          protobuf::libprotobuf)

@@ -5,7 +5,7 @@ if(NOT RUN_SOURCES)
 endif()
 find_package(SQLite3 REQUIRED)
 add_library(solobench_run ${RUN_SOURCES})
-solobench_precompile(solobench_run EIGEN)
+solobench_precompile(solobench_run)
 target_include_directories(solobench_run PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(solobench_run PUBLIC solobench_policy solobench_episode solobench_reports
                                       SQLite::SQLite3

@@ -4,7 +4,7 @@ if(NOT SCENARIO_SOURCES)
   return()
 endif()
 add_library(solobench_scenario ${SCENARIO_SOURCES})
-solobench_precompile(solobench_scenario EIGEN)
+solobench_precompile(solobench_scenario)
 target_include_directories(solobench_scenario PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(solobench_scenario PUBLIC solobench_episode solobench_sim
                                            nlohmann_json::nlohmann_json)

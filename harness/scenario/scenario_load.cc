@@ -18,11 +18,7 @@ namespace fs = std::filesystem;
 using Json = nlohmann::ordered_json;
 using Names = std::vector<std::string>;
 
-std::string Join(const Names& items, const std::string& sep) {
-  std::string out;
-  for (const auto& item : items) out += (out.empty() ? "" : sep) + item;
-  return out;
-}
+using core::Join;
 
 bool Under(const std::string& ptr, const std::string& prefix) {
   return ptr == prefix || ptr.rfind(prefix + "/", 0) == 0;

@@ -14,6 +14,7 @@
 #include <valijson/validation_results.hpp>
 #include <valijson/validator.hpp>
 
+#include "harness/core/json_reader.h"
 #include "harness/scenario/scenario_json.h"
 
 namespace solobench::scenario {
@@ -27,11 +28,7 @@ bool StartsWith(const std::string& s, const std::string& prefix) {
   return s.compare(0, prefix.size(), prefix) == 0;
 }
 
-std::string Join(const Names& items, const std::string& sep) {
-  std::string out;
-  for (const auto& item : items) out += (out.empty() ? "" : sep) + item;
-  return out;
-}
+using core::Join;
 
 // valijson's context is {"<root>", "[key]", "[3]", ...}.
 Names ContextTokens(const Names& context) {

@@ -7,17 +7,15 @@
 #include <utility>
 #include <vector>
 
+#include "harness/core/json_reader.h"
+
 namespace solobench::scenario {
 namespace {
 
 using Json = nlohmann::ordered_json;
 using Names = std::vector<std::string>;
 
-std::string Join(const Names& items, const std::string& sep) {
-  std::string out;
-  for (const auto& item : items) out += (out.empty() ? "" : sep) + item;
-  return out;
-}
+using core::Join;
 
 std::string Code(const std::string& s) { return "`" + s + "`"; }
 

@@ -43,30 +43,6 @@ TEST(Reporter, LifecycleIsEnforced) {
   EXPECT_EQ(t.calls, "BA(by robot, condition_label)A(mine)R24E");
 }
 
-TEST(Reporter, MultiReporterFeedsEachInTurn) {
-  Trace a, b;
-  MultiReporter both({&a, &b});
-  both.Begin({});
-  both.Add({}, "t");
-  both.End();
-  EXPECT_EQ(a.calls, "BA(t)E");
-  EXPECT_EQ(b.calls, "BA(t)E");
-}
-
-TEST(Reporter, SeveralFormatsInOneRun) {
-  std::ostringstream md, csv, json;
-  MarkdownReporter markdown(md);
-  CsvReporter table(csv);
-  JsonReporter document(json);
-  MultiReporter all({&markdown, &table, &document});
-  all.Begin(fixtures::Context());
-  all.Add(fixtures::ByRobotAndPush());
-  all.End();
-  EXPECT_NE(md.str().find("| solo8 "), std::string::npos);
-  EXPECT_NE(csv.str().find("\r\n"), std::string::npos);
-  EXPECT_EQ(nlohmann::json::parse(json.str())["tables"][0]["groups"].size(), 4u);
-}
-
 TEST(Reporter, NumberFormatting) {
   EXPECT_EQ(FormatFull(0.1), "0.10000000000000001");
   EXPECT_EQ(FormatFull(std::nan("")), "nan");

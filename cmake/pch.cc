@@ -1,0 +1,1 @@
+// The translation unit that the shared precompiled headers are built for (CMakeLists.txt).
