@@ -107,8 +107,9 @@ void MarkdownReporter::OnAdd(const std::vector<AggregateRow>& rows, const std::s
       shown[c] = std::any_of(rows.begin(), rows.end(), [&](const AggregateRow& r) {
         return r.keys[c].second != rows.front().keys[c].second;
       });
-      if (!shown[c])
-        shared += (shared.empty() ? "" : ", ") + columns[c] + " " + rows.front().keys[c].second;
+      const std::string& value = rows.front().keys[c].second;
+      if (!shown[c] && !value.empty())  // an empty key (no sweep) says nothing
+        shared += (shared.empty() ? "" : ", ") + columns[c] + " " + value;
     }
     const bool same_episodes = std::all_of(rows.begin(), rows.end(), [&](const AggregateRow& r) {
       return r.episodes == rows.front().episodes;
