@@ -87,6 +87,27 @@ std::ofstream Open(const std::filesystem::path& p) {
   return out;
 }
 
+// html/index.html with its plots, renders and learning curves; returns the page's path.
+std::filesystem::path WriteHtml(const std::vector<metrics::EpisodeRecord>& records,
+                                const reports::RunContext& context, const OutputRequest& request);
+
+// The console's narrow table: survival, its interval and the summary metrics of each group
+// (provenance and every other metric are in the files).
+void PrintSummary(const std::vector<metrics::EpisodeRecord>& records,
+                  const reports::RunContext& context, const std::vector<std::string>& group_by,
+                  std::ostream& console) {
+  reports::AggregateOptions summary;
+  summary.group_by = group_by;
+  summary.metrics = Infos(SummaryMetrics(context));
+  reports::MarkdownOptions brief;
+  brief.provenance = false;
+  brief.brief = true;
+  reports::MarkdownReporter md(console, brief);
+  md.Begin(context);
+  md.Add(reports::GroupBy(records, summary));
+  md.End();
+}
+
 }  // namespace
 
 std::vector<std::pair<std::string, std::filesystem::path>> LearningCurves(
@@ -101,6 +122,22 @@ std::vector<std::pair<std::string, std::filesystem::path>> LearningCurves(
   }
   return out;
 }
+
+namespace {
+
+std::filesystem::path WriteHtml(const std::vector<metrics::EpisodeRecord>& records,
+                                const reports::RunContext& context, const OutputRequest& request) {
+  reports::HtmlReportRequest html;
+  html.results_dir = request.dir;
+  if (!request.group_by.empty()) html.groupings = {request.group_by};
+  html.run_provenance = request.run_provenance;
+  html.plot_request.trajectories_dir = request.dir / "trajectories";
+  if (!request.robots_dir.empty())
+    html.plot_request.learning_curves = LearningCurves(records, request.robots_dir);
+  return reports::WriteHtmlReport(records, context, html, request.dir / "html").index;
+}
+
+}  // namespace
 
 std::vector<std::string> SummaryMetrics(const reports::RunContext& context) {
   std::vector<std::string> names;
@@ -162,16 +199,7 @@ std::vector<std::filesystem::path> WriteOutputs(const std::vector<metrics::Episo
     emit(
         "report.tex", [](std::ostream& o) { return reports::LatexReporter(o); },
         [&](reports::Reporter& r) { r.Add(table_rows); });
-  if (want("html")) {
-    reports::HtmlReportRequest html;
-    html.results_dir = request.dir;
-    if (!request.group_by.empty()) html.groupings = {request.group_by};
-    html.run_provenance = request.run_provenance;
-    html.plot_request.trajectories_dir = request.dir / "trajectories";
-    if (!request.robots_dir.empty())
-      html.plot_request.learning_curves = LearningCurves(records, request.robots_dir);
-    written.push_back(reports::WriteHtmlReport(records, context, html, request.dir / "html").index);
-  }
+  if (want("html")) written.push_back(WriteHtml(records, context, request));
   if (want("junit"))
     emit(
         "junit.xml", [](std::ostream& o) { return reports::JUnitReporter(o); },
@@ -193,16 +221,7 @@ std::vector<std::filesystem::path> WriteOutputs(const std::vector<metrics::Episo
     for (const auto& r : records) out << reports::ToJson(r).dump() << "\n";
     written.push_back(p);
   }
-  // the console gets a narrow table: provenance and every other metric are in the files
-  reports::AggregateOptions summary = table;
-  summary.metrics = Infos(SummaryMetrics(context));
-  reports::MarkdownOptions brief;
-  brief.provenance = false;
-  brief.brief = true;
-  reports::MarkdownReporter md(console, brief);
-  md.Begin(context);
-  md.Add(reports::GroupBy(records, summary));
-  md.End();
+  PrintSummary(records, context, group_by, console);
   return written;
 }
 
