@@ -1,14 +1,14 @@
 #include "harness/run/executor.h"
 
-#include "harness/policy/backends.h"
-#include "reports/trajectory_csv.h"
-
 #include <chrono>
 #include <condition_variable>
 #include <deque>
 #include <fstream>
 #include <mutex>
 #include <thread>
+
+#include "harness/policy/backends.h"
+#include "reports/trajectory_csv.h"
 
 namespace solobench::run {
 
@@ -25,6 +25,43 @@ void WriteTrajectory(const metrics::Trajectory& traj, const std::filesystem::pat
   }
   std::filesystem::rename(tmp, dir / (hash + ".csv"));
 }
+
+// Finished records on their way from the workers to the one thread that stores them.
+class FinishedQueue {
+ public:
+  explicit FinishedQueue(int workers) : running_(workers) {}
+
+  void Push(metrics::EpisodeRecord record, size_t job_index) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    finished_.emplace_back(std::move(record), job_index);
+    ready_.notify_one();
+  }
+
+  void WorkerDone() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    --running_;
+    ready_.notify_one();
+  }
+
+  // Waits up to 250 ms for a record, then moves every finished one into the batch; true when
+  // every worker had stopped by then (so nothing more will come).
+  bool Take(std::vector<metrics::EpisodeRecord>* batch, std::vector<size_t>* indices) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    ready_.wait_for(lock, std::chrono::milliseconds(250),
+                    [&] { return !finished_.empty() || running_ == 0; });
+    for (; !finished_.empty(); finished_.pop_front()) {
+      batch->push_back(std::move(finished_.front().first));
+      indices->push_back(finished_.front().second);
+    }
+    return running_ == 0;
+  }
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable ready_;
+  std::deque<std::pair<metrics::EpisodeRecord, size_t>> finished_;
+  int running_;
+};
 
 }  // namespace
 
@@ -112,11 +149,8 @@ RunSummary RunJobs(const std::vector<EpisodeJob>& jobs, const RunResources& reso
       todo.push_back(&j);
   }
 
-  std::mutex mutex;
-  std::condition_variable ready;
-  std::deque<std::pair<metrics::EpisodeRecord, size_t>> finished;  // guarded by mutex
+  FinishedQueue queue(std::max(1, options.threads));
   std::atomic<size_t> next{0};
-  int running = std::max(1, options.threads);
   // workers and episodes poll `stop`; the loop below raises it on Ctrl-C or a store failure
   auto cancelled = [&] { return options.cancel && options.cancel->load(); };
   std::atomic<bool> stop{cancelled()};
@@ -133,13 +167,9 @@ RunSummary RunJobs(const std::vector<EpisodeJob>& jobs, const RunResources& reso
         if (dropped) break;  // cut short by Ctrl-C: incomplete, not stored
         if (keep && !traj.samples.empty())
           WriteTrajectory(traj, options.trajectory_dir, rec.job_hash);
-        std::lock_guard<std::mutex> lock(mutex);
-        finished.emplace_back(std::move(rec), todo[i]->index);
-        ready.notify_one();
+        queue.Push(std::move(rec), todo[i]->index);
       }
-      std::lock_guard<std::mutex> lock(mutex);
-      --running;
-      ready.notify_one();
+      queue.WorkerDone();
     });
   }
 
@@ -150,18 +180,7 @@ RunSummary RunJobs(const std::vector<EpisodeJob>& jobs, const RunResources& reso
   for (;;) {
     std::vector<metrics::EpisodeRecord> batch;
     std::vector<size_t> indices;
-    bool all_stopped;
-    {
-      std::unique_lock<std::mutex> lock(mutex);
-      ready.wait_for(lock, std::chrono::milliseconds(250),
-                     [&] { return !finished.empty() || running == 0; });
-      while (!finished.empty()) {
-        batch.push_back(std::move(finished.front().first));
-        indices.push_back(finished.front().second);
-        finished.pop_front();
-      }
-      all_stopped = running == 0;
-    }
+    const bool all_stopped = queue.Take(&batch, &indices);
     if (!batch.empty() && !store_error) {
       try {
         store.Insert(run_id, batch, indices);

@@ -1,9 +1,9 @@
 #include "harness/run/plan.h"
 
-#include "harness/policy/backends.h"
-
 #include <set>
 #include <sstream>
+
+#include "harness/policy/backends.h"
 
 namespace solobench::run {
 
