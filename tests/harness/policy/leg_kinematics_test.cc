@@ -1,4 +1,5 @@
 #include "harness/policy/leg_kinematics.h"
+#include "tests/robot_pose.h"
 
 #include <gtest/gtest.h>
 
@@ -16,11 +17,7 @@ LegChain ChainFor(const sim::RobotModel& m, const std::string& leg) {
   return LegChain(m, m.LinkIndex(leg + "_FOOT"), joints);
 }
 
-Eigen::VectorXd DefaultPose(const sim::RobotModel& m) {
-  Eigen::VectorXd q(m.num_dofs());
-  for (int i = 0; i < m.num_dofs(); ++i) q[i] = m.joints[i].default_rad;
-  return q;
-}
+using solobench::testing::DefaultPose;
 
 // Forward kinematics against the whole robot's, at an arbitrary pose (waist included).
 TEST(LegChain, FootInRootEqualsLinkPosesExactly) {

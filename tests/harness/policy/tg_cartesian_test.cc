@@ -1,20 +1,17 @@
-// The tg policy's cartesian foot space (harness/train/tg_cartesian.cc).
+// The tg policy's cartesian foot space (harness/policy/tg_cartesian.cc).
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "harness/policy/tg_policy.h"
+#include "tests/robot_pose.h"
 
 namespace solobench::policy {
 namespace {
 
 const std::filesystem::path kRobots = std::filesystem::path(SOLOBENCH_SOURCE_DIR) / "robots";
 
-Eigen::VectorXd DefaultPose(const sim::RobotModel& m) {
-  Eigen::VectorXd q(m.num_dofs());
-  for (int i = 0; i < m.num_dofs(); ++i) q[i] = m.joints[i].default_rad;
-  return q;
-}
+using solobench::testing::DefaultPose;
 
 // Foot k in its hip frame with the TG's offsets at global phase φ.
 Eigen::Vector3d Foot(const TgPolicy& p, const sim::RobotModel& m, int k, double phase,

@@ -7,17 +7,14 @@
 #include <string>
 
 #include "metrics/gait.h"
+#include "tests/robot_pose.h"
 
 namespace solobench::policy {
 namespace {
 
 const std::filesystem::path kRobots = std::filesystem::path(SOLOBENCH_SOURCE_DIR) / "robots";
 
-Eigen::VectorXd DefaultPose(const sim::RobotModel& m) {
-  Eigen::VectorXd q(m.num_dofs());
-  for (int i = 0; i < m.num_dofs(); ++i) q[i] = m.joints[i].default_rad;
-  return q;
-}
+using solobench::testing::DefaultPose;
 
 // Touchdown phase (swing → stance) of each foot over one TG cycle, in cycles, and stance share.
 void Pattern(const TgPolicy& p, std::array<double, 4>* touchdown, std::array<double, 4>* duty,
