@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "harness/core/json_reader.h"
+#include "harness/scenario/schema_text.h"
 
 namespace solobench::scenario {
 namespace {
@@ -16,56 +17,7 @@ using Json = nlohmann::ordered_json;
 using Names = std::vector<std::string>;
 
 using core::Join;
-
-std::string Code(const std::string& s) { return "`" + s + "`"; }
-
-// A table cell: no line breaks, and a '|' that does not end the cell.
-std::string Cell(const std::string& s) {
-  std::string out;
-  for (const char c : s) {
-    if (c == '|') {
-      out += "\\|";
-    } else if (c == '\n') {
-      out += ' ';
-    } else {
-      out += c;
-    }
-  }
-  return out;
-}
-
-// One JSON pointer token ("~" and "/" escaped).
-std::string Token(const std::string& key) {
-  std::string out;
-  for (const char c : key) {
-    if (c == '~') {
-      out += "~0";
-    } else if (c == '/') {
-      out += "~1";
-    } else {
-      out += c;
-    }
-  }
-  return out;
-}
-
-// GitHub's heading anchor: lowercase, spaces to '-', other punctuation but '-' and '_' dropped.
-std::string Anchor(const std::string& heading) {
-  std::string out;
-  for (const char c : heading) {
-    if (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_') {
-      out += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    } else if (c == ' ') {
-      out += '-';
-    }
-  }
-  return out;
-}
-
-std::string Str(const Json& node, const char* key) {
-  const auto it = node.find(key);
-  return it != node.end() && it->is_string() ? it->get<std::string>() : "";
-}
+using namespace schema_text;  // the page's text helpers
 
 // A schema node with its local $ref and allOf members merged in (its own keys win), or, when it
 // is a shared type, its own keys and the reference to that type.
@@ -207,40 +159,6 @@ class Generator {
     return Join(types, " or ");
   }
 
-  static std::string Count(int64_t n, const std::string& what) {
-    return std::to_string(n) + " " + what + (n == 1 ? "" : "s");
-  }
-
-  // "min" to "max" of something, from two optional keywords.
-  static std::string Sizes(const Json& j, const char* min_key, const char* max_key,
-                           const std::string& what) {
-    const bool has_min = j.contains(min_key), has_max = j.contains(max_key);
-    const int64_t min = has_min ? j[min_key].get<int64_t>() : 0;
-    const int64_t max = has_max ? j[max_key].get<int64_t>() : 0;
-    if (has_min && has_max) {
-      return min == max ? "exactly " + Count(min, what)
-                        : std::to_string(min) + " to " + Count(max, what);
-    }
-    if (has_min && min > 0) return "at least " + Count(min, what);
-    if (has_max) return "at most " + Count(max, what);
-    return "";
-  }
-
-  // "[-1, 1]", "(0, 3600]", ">= 0", "> 0", "<= 10".
-  static std::string Bounds(const Json& j) {
-    const bool lo = j.contains("minimum"), xlo = j.contains("exclusiveMinimum");
-    const bool hi = j.contains("maximum"), xhi = j.contains("exclusiveMaximum");
-    if ((lo || xlo) && (hi || xhi)) {
-      return (xlo ? "(" + j["exclusiveMinimum"].dump() : "[" + j["minimum"].dump()) + ", " +
-             (xhi ? j["exclusiveMaximum"].dump() + ")" : j["maximum"].dump() + "]");
-    }
-    if (xlo) return "> " + j["exclusiveMinimum"].dump();
-    if (lo) return ">= " + j["minimum"].dump();
-    if (xhi) return "< " + j["exclusiveMaximum"].dump();
-    if (hi) return "<= " + j["maximum"].dump();
-    return "";
-  }
-
   // What the node allows beyond its type: title, enum, bounds, sizes, pattern, and the same
   // for the items of an array ("each item: ...", its parts joined by commas, last).
   std::string Allowed(const Node& node) const { return Join(AllowedParts(node), "; "); }
@@ -288,37 +206,6 @@ class Generator {
       }
     }
     return d;
-  }
-
-  static Names Required(const Json& j) {
-    Names names;
-    if (const auto r = j.find("required"); r != j.end() && r->is_array()) {
-      for (const auto& name : *r) names.push_back(name.get<std::string>());
-    }
-    return names;
-  }
-
-  static std::string CodeList(const Names& names) {
-    Names coded;
-    for (const auto& n : names) coded.push_back(Code(n));
-    return Join(coded, ", ");
-  }
-
-  // The keys an if / then / else over "required" makes required.
-  static std::string Conditional(const Json& j) {
-    const auto cond = j.find("if");
-    if (cond == j.end()) return "";
-    const Names when = Required(*cond);
-    if (when.empty()) return "";
-    std::string out;
-    if (const auto then = j.find("then"); then != j.end() && !Required(*then).empty()) {
-      out += "With " + CodeList(when) + ", also required: " + CodeList(Required(*then)) + ". ";
-    }
-    if (const auto other = j.find("else"); other != j.end() && !Required(*other).empty()) {
-      out += "Without " + CodeList(when) + ", required: " + CodeList(Required(*other)) + ". ";
-    }
-    if (!out.empty()) out.pop_back();
-    return out;
   }
 
   // What a section writes above its key table.
