@@ -49,16 +49,14 @@ std::string JobLine(const run::EpisodeJob& j, size_t k) {
   return s.str();
 }
 
-int Render(const RenderCliOptions& o, const GlobalOptions& global) {
-  run::PlanOptions options;
-  options.sets = o.sets;
-  options.robots_dir = global.robots_dir;
-  const run::Plan plan = run::MakePlan({o.file}, options);
-  run::ThrowIfProblems(plan);
-  const scenario::LoadedScenario& loaded = plan.scenarios.front().loaded;
-  const std::vector<run::EpisodeJob>& all = plan.jobs;
-
-  // filters, then the one job asked for
+// The jobs to draw: the filtered job the options name (--job, --episode), and with
+// --side-by-side every filtered job meeting the same episode (seed, condition, gait), in job
+// order.
+struct Chosen {
+  const run::EpisodeJob* job;
+  std::vector<const run::EpisodeJob*> shown;
+};
+Chosen ChooseJobs(const RenderCliOptions& o, const std::vector<run::EpisodeJob>& all) {
   std::vector<const run::EpisodeJob*> jobs;
   for (const auto& j : all)
     if (Keep(o.robots, j.robot) && Keep(o.variants, j.variant) && Keep(o.gaits, j.gait) &&
@@ -87,17 +85,20 @@ int Render(const RenderCliOptions& o, const GlobalOptions& global) {
     chosen = jobs[k];
   }
   // side by side: every filtered job meeting the same episode (seed, condition, gait)
-  std::vector<const run::EpisodeJob*> shown = {chosen};
-  if (o.side_by_side) {
-    shown.clear();
-    for (const auto* j : jobs)
-      if (j->seed == chosen->seed && j->condition == chosen->condition && j->gait == chosen->gait &&
-          j->repeat == chosen->repeat && j->episode == chosen->episode)
-        shown.push_back(j);
-  }
+  if (!o.side_by_side) return {chosen, {chosen}};
+  Chosen out{chosen, {}};
+  for (const auto* j : jobs)  // in job order, the chosen one among them
+    if (j->seed == chosen->seed && j->condition == chosen->condition && j->gait == chosen->gait &&
+        j->repeat == chosen->repeat && j->episode == chosen->episode)
+      out.shown.push_back(j);
+  return out;
+}
 
+// What to draw and where: the scenario's render section, with the options over it.
+render::RenderRequest RequestFor(const RenderCliOptions& o, const scenario::ScenarioSpec& spec,
+                                 const std::vector<const run::EpisodeJob*>& shown) {
   render::RenderRequest req;
-  const scenario::RenderSection& look = loaded.spec.render;
+  const scenario::RenderSection& look = spec.render;
   const std::string size_text =
       o.size.empty() ? std::to_string(look.width) + "x" + std::to_string(look.height) : o.size;
   const std::string terrain_shading =
@@ -135,15 +136,28 @@ int Render(const RenderCliOptions& o, const GlobalOptions& global) {
     }
   }
   if (!req.mp4 && !req.gif && req.stills_s.empty() && !req.paths) req.mp4 = true;
-  req.out_dir = o.out.empty() ? std::filesystem::path("renders") / loaded.spec.name
-                              : std::filesystem::path(o.out);
+  req.out_dir =
+      o.out.empty() ? std::filesystem::path("renders") / spec.name : std::filesystem::path(o.out);
   std::string stem;
   for (const auto* j : shown) stem += (stem.empty() ? "" : "_vs_") + j->robot + "-" + j->variant;
-  stem += "_" + chosen->gait;
-  if (!chosen->condition_label.empty()) stem += "_" + chosen->condition_label;
-  stem += "_r" + std::to_string(chosen->repeat) + "e" + std::to_string(chosen->episode);
+  const run::EpisodeJob& chosen = *shown.front();  // they share gait, condition and episode
+  stem += "_" + chosen.gait;
+  if (!chosen.condition_label.empty()) stem += "_" + chosen.condition_label;
+  stem += "_r" + std::to_string(chosen.repeat) + "e" + std::to_string(chosen.episode);
   req.stem = Safe(stem);
+  return req;
+}
 
+int Render(const RenderCliOptions& o, const GlobalOptions& global) {
+  run::PlanOptions options;
+  options.sets = o.sets;
+  options.robots_dir = global.robots_dir;
+  const run::Plan plan = run::MakePlan({o.file}, options);
+  run::ThrowIfProblems(plan);
+  const Chosen choice = ChooseJobs(o, plan.jobs);
+  const std::vector<const run::EpisodeJob*>& shown = choice.shown;
+  const run::EpisodeJob* chosen = choice.job;
+  const render::RenderRequest req = RequestFor(o, plan.scenarios.front().loaded.spec, shown);
   std::vector<render::RenderSubject> subjects;
   for (const auto* j : shown) {
     const run::JobResources r = run::ResourcesFor(*j, plan.resources);
