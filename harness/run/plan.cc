@@ -87,12 +87,13 @@ class ScenarioPlanner {
         return;
       }
     }
-    auto& loaded = plan_.resources.policies[{robot, PolicyIdentity(policy)}];
+    const std::pair<std::string, std::string> key = {robot, PolicyIdentity(policy)};
+    auto& loaded = plan_.resources.policies[key];
     if (loaded) return;
     try {
       loaded = episode::MakePolicy(policy, *plan_.resources.models.at(robot));
     } catch (const std::exception& e) {
-      plan_.resources.policies.erase({robot, PolicyIdentity(policy)});
+      plan_.resources.policies.erase(key);
       // a backend's message may hold several lines (a manifest lists every problem)
       std::istringstream what(e.what());
       for (std::string line; std::getline(what, line);)

@@ -3,10 +3,9 @@
 // (physics, metrics) updates tests/e2e/data/golden_digests.txt in the same commit and says why:
 //   SOLOBENCH_UPDATE_GOLDEN=1 build/tests/e2e_tests --gtest_filter='Golden*'
 // The run is shortened (one repeat, one episode per group, 2 s, metrics from 1 s) by --set and
-// --episodes, which
-// keeps every robot, variant, gait, policy and sweep condition of the file. The scenario test
-// writes the file anew and the training test appends to it, so update with both (the filter
-// above), scenarios first.
+// --episodes, which keeps every robot, variant, gait, policy and sweep condition of the file.
+// The scenario test writes the file anew and the training test appends to it, so update with
+// both (the filter above), scenarios first.
 #include <gtest/gtest.h>
 
 #include <algorithm>
