@@ -59,6 +59,15 @@ if(SOLOBENCH_PCH)
   target_precompile_headers(solobench_pch PRIVATE ${SOLOBENCH_PCH_HEADERS})
 endif()
 
+# Unity builds: each target's sources compiled in batches of 8 as one translation unit, so the
+# headers and the template code they share (nlohmann::json above all) are compiled once per
+# batch instead of once per file (a fresh -j2 build on 2 cores: 520 s file by file, 236 s in
+# batches). Files stay standalone (helpers in anonymous namespaces have names unique within
+# their target), and SOLOBENCH_UNITY=OFF builds them one by one, quicker when editing one file.
+option(SOLOBENCH_UNITY "Compile each target's sources in batches (unity build)" ON)
+set(CMAKE_UNITY_BUILD ${SOLOBENCH_UNITY})
+set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
+
 # Where robots/ lives in the source tree; the binary also accepts --robots-dir or
 # SOLOBENCH_ROBOTS_DIR so an installed copy can point elsewhere.
 set(SOLOBENCH_ROBOTS_DIR "${CMAKE_CURRENT_SOURCE_DIR}/robots")

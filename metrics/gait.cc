@@ -13,8 +13,6 @@ namespace solobench::metrics {
 
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
 // Flips the shortest interior run (one with runs on both sides) shorter than min_run, until
 // none is left; the first and last runs are cut by the window and say nothing about chatter.
 std::vector<bool> Debounce(std::vector<bool> c, int min_run) {

@@ -8,6 +8,7 @@
 #include "metrics/gait.h"
 #include "metrics/posture.h"
 #include "metrics/slip.h"
+#include "metrics/statistics.h"
 #include "metrics/survival.h"
 #include "metrics/tracking.h"
 #include "metrics/turning.h"
@@ -19,7 +20,6 @@ namespace {
 constexpr Direction kHigher = Direction::kHigherIsBetter;
 constexpr Direction kLower = Direction::kLowerIsBetter;
 constexpr Direction kNeither = Direction::kNeither;
-constexpr double kNaN() { return std::numeric_limits<double>::quiet_NaN(); }
 }  // namespace
 
 const char* ToString(Direction d) {
@@ -148,11 +148,11 @@ std::map<std::string, double> ComputeMetrics(const Trajectory& trajectory,
   m["waist_angle_range_rad"] = waist.angle_range_rad;
 
   const GaitPattern gait = AnalyzeGait(trajectory, start);
-  m["gait_code"] = gait.analyzed ? static_cast<double>(gait.type) : kNaN();
+  m["gait_code"] = gait.analyzed ? static_cast<double>(gait.type) : kNaN;
   const GaitType expected = ExpectedGaitType(options.expected_gait);
   m["gait_match"] = (gait.analyzed && expected != GaitType::kUnknown)
                         ? static_cast<double>(gait.type == expected)
-                        : kNaN();
+                        : kNaN;
   m["gait_period_s"] = gait.period_s;
   m["duty_factor_fl"] = gait.duty_factor[0];
   m["duty_factor_fr"] = gait.duty_factor[1];

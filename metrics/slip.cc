@@ -4,12 +4,12 @@
 #include <stdexcept>
 #include <string>
 
+#include "metrics/statistics.h"
 #include "metrics/window.h"
 
 namespace solobench::metrics {
 
 double FootSlip(const Trajectory& trajectory, double steady_start_s) {
-  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
   const auto window = SteadyWindow(trajectory, steady_start_s);
   if (!IsUsable(window)) return kNaN;
   double speed_sum = 0;

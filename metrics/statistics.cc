@@ -8,10 +8,6 @@
 
 namespace solobench::metrics {
 
-namespace {
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-}
-
 double Mean(const std::vector<double>& x) {
   if (x.empty()) return kNaN;
   return std::accumulate(x.begin(), x.end(), 0.0) / static_cast<double>(x.size());

@@ -2,9 +2,13 @@
 // for benchmark figures (medians, since the shared machines are noisy).
 #pragma once
 
+#include <limits>
 #include <vector>
 
 namespace solobench::metrics {
+
+// What a metric or statistic is when it has nothing to measure.
+inline constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 double Mean(const std::vector<double>& x);    // NaN for no samples
 double StdDev(const std::vector<double>& x);  // sample std (n − 1); 0 for one sample

@@ -71,7 +71,7 @@ std::string MeanStd(double mean, double std, int count) {
   return out;
 }
 
-std::string Cell(const std::string& text, bool numeric = false) {
+std::string Td(const std::string& text, bool numeric = false) {
   return std::string(numeric ? "<td class=\"num\">" : "<td>") + HtmlEscape(text) + "</td>";
 }
 
@@ -93,17 +93,14 @@ void Table(std::ostream& out, const std::vector<AggregateRow>& rows) {
   out << "</tr></thead>\n<tbody>\n";
   for (const auto& r : rows) {
     out << "<tr>";
-    for (const auto& [column, value] : r.keys) out << Cell(value);
-    out << Cell(std::to_string(r.episodes), true) << Cell(std::to_string(r.repeats), true)
-        << Cell(Fixed(r.survival_mean_pct, 2) + " ± " + Fixed(r.survival_std_pct, 2), true)
-        << Cell("[" + Fixed(r.survival_ci_pct.low, 1) + ", " + Fixed(r.survival_ci_pct.high, 1) +
-                    "]",
-                true)
-        << Cell(std::to_string(r.status.survived), true)
-        << Cell(std::to_string(r.status.fell), true)
-        << Cell(std::to_string(r.status.diverged), true)
-        << Cell(std::to_string(r.status.error), true);
-    for (const auto& m : r.metrics) out << Cell(MeanStd(m.mean, m.std, m.count), true);
+    for (const auto& [column, value] : r.keys) out << Td(value);
+    out << Td(std::to_string(r.episodes), true) << Td(std::to_string(r.repeats), true)
+        << Td(Fixed(r.survival_mean_pct, 2) + " ± " + Fixed(r.survival_std_pct, 2), true)
+        << Td("[" + Fixed(r.survival_ci_pct.low, 1) + ", " + Fixed(r.survival_ci_pct.high, 1) + "]",
+              true)
+        << Td(std::to_string(r.status.survived), true) << Td(std::to_string(r.status.fell), true)
+        << Td(std::to_string(r.status.diverged), true) << Td(std::to_string(r.status.error), true);
+    for (const auto& m : r.metrics) out << Td(MeanStd(m.mean, m.std, m.count), true);
     out << "</tr>\n";
   }
   out << "</tbody>\n</table></div>\n";
@@ -137,9 +134,9 @@ void Provenance(std::ostream& out, const RunContext& c, const std::vector<std::s
                                                                     : std::string("unknown");
     };
     const bool dirty = j.is_object() && j.value("git_dirty", false);
-    out << "<tr>" << Cell(std::to_string(i + 1), true) << Cell(field("start_time_utc"))
-        << Cell(field("git_commit").substr(0, 12) + (dirty ? " (dirty)" : ""))
-        << Cell(field("host")) << Cell(field("command_line")) << "</tr>\n";
+    out << "<tr>" << Td(std::to_string(i + 1), true) << Td(field("start_time_utc"))
+        << Td(field("git_commit").substr(0, 12) + (dirty ? " (dirty)" : "")) << Td(field("host"))
+        << Td(field("command_line")) << "</tr>\n";
   }
   out << "</tbody>\n</table>\n";
 }
@@ -297,12 +294,11 @@ HtmlReport WriteHtmlReport(const std::vector<metrics::EpisodeRecord>& records,
            "<th>reason</th><th>end (s)</th><th>job</th></tr></thead>\n<tbody>\n";
     for (const auto& r : records) {
       if (r.status == core::EpisodeStatus::kSurvived) continue;
-      out << "<tr class=\"failed\">" << Cell(r.scenario) << Cell(r.robot) << Cell(r.variant)
-          << Cell(r.gait) << Cell(r.condition_label) << Cell(std::to_string(r.repeat), true)
-          << Cell(std::to_string(r.episode), true) << Cell(std::to_string(r.seed), true)
-          << Cell(core::ToString(r.status)) << Cell(r.reason)
-          << Cell(FormatFixed(r.end_time_s, 2), true) << "<td><code>"
-          << HtmlEscape(Short(r.job_hash)) << "</code></td></tr>\n";
+      out << "<tr class=\"failed\">" << Td(r.scenario) << Td(r.robot) << Td(r.variant) << Td(r.gait)
+          << Td(r.condition_label) << Td(std::to_string(r.repeat), true)
+          << Td(std::to_string(r.episode), true) << Td(std::to_string(r.seed), true)
+          << Td(core::ToString(r.status)) << Td(r.reason) << Td(FormatFixed(r.end_time_s, 2), true)
+          << "<td><code>" << HtmlEscape(Short(r.job_hash)) << "</code></td></tr>\n";
     }
     out << "</tbody>\n</table></div>\n";
     bool heading = false;

@@ -10,7 +10,7 @@ namespace solobench::reports {
 namespace {
 
 // A cell must stay on one line and must not end its column early.
-std::string Cell(const std::string& text) {
+std::string MdCell(const std::string& text) {
   std::string out;
   for (char c : text) {
     if (c == '|')
@@ -140,7 +140,7 @@ void MarkdownReporter::OnAdd(const std::vector<AggregateRow>& rows, const std::s
   for (const auto& row : rows) {
     std::vector<std::string> cells;
     for (size_t c = 0; c < row.keys.size(); ++c)
-      if (shown[c]) cells.push_back(Cell(row.keys[c].second));
+      if (shown[c]) cells.push_back(MdCell(row.keys[c].second));
     if (shown_episodes) cells.push_back(std::to_string(row.episodes));
     if (full) cells.push_back(std::to_string(row.repeats));
     // two decimals, as the paper prints its tables; a terminal's table makes do with fewer
@@ -179,10 +179,10 @@ void MarkdownReporter::OnRecords(const std::vector<metrics::EpisodeRecord>& reco
                    "status", "end (s)", "reason"});
   for (size_t c : {1, 2, 3, 4, 8, 10}) table.SetAlign(c, TextTable::Align::kLeft);
   for (const auto* r : failed)
-    table.AddRow({Cell(r->scenario), Cell(r->robot), Cell(r->variant), Cell(r->gait),
-                  Cell(r->condition_label), std::to_string(r->repeat), std::to_string(r->episode),
-                  std::to_string(r->seed), Cell(core::ToString(r->status)),
-                  FormatFixed(r->end_time_s, 2), Cell(r->reason)});
+    table.AddRow({MdCell(r->scenario), MdCell(r->robot), MdCell(r->variant), MdCell(r->gait),
+                  MdCell(r->condition_label), std::to_string(r->repeat), std::to_string(r->episode),
+                  std::to_string(r->seed), MdCell(core::ToString(r->status)),
+                  FormatFixed(r->end_time_s, 2), MdCell(r->reason)});
   table.Print(out_, /*markdown=*/true);
   out_ << "\n";
 }

@@ -5,6 +5,7 @@
 #include <mutex>
 #include <stdexcept>
 
+#include "harness/core/json_reader.h"
 #include "harness/scenario/scenario_json.h"
 #include "metrics/metric.h"
 #include "robots/robot_spec.h"
@@ -15,12 +16,6 @@ namespace {
 namespace fs = std::filesystem;
 using Json = nlohmann::ordered_json;
 using Names = std::vector<std::string>;
-
-std::string Quoted(const Names& names) {
-  std::string out;
-  for (const auto& n : names) out += (out.empty() ? "" : ", ") + Json(n).dump();
-  return out;
-}
 
 bool Contains(const Names& names, const std::string& name) {
   return std::find(names.begin(), names.end(), name) != names.end();
@@ -108,7 +103,7 @@ class Checker {
         continue;
       Names known;
       for (const auto& m : metrics::MetricCatalog()) known.push_back(m.name);
-      Add(at, "a metric of the catalogue: " + Quoted(known), n.dump());
+      Add(at, "a metric of the catalogue: " + core::QuotedList(known), n.dump());
     }
   }
 
@@ -125,7 +120,7 @@ class Checker {
       if (!Contains(known, name)) {
         Add(ptr,
             known.empty() ? "a robot under " + robots_dir_.string() + " (it has none)"
-                          : "one of the robots " + Quoted(known),
+                          : "one of the robots " + core::QuotedList(known),
             robot->dump());
         continue;
       }
@@ -145,7 +140,7 @@ class Checker {
         const Json& v = (*variants)[j];
         const std::string vp = Index(Index("/robots", i) + "/variants", j);
         if (v.is_string() && !Bad(vp) && !Contains(declared, v.get<std::string>())) {
-          Add(vp, "one of the variants of " + name + ": " + Quoted(declared), v.dump());
+          Add(vp, "one of the variants of " + name + ": " + core::QuotedList(declared), v.dump());
         }
       }
     }
@@ -246,13 +241,15 @@ class Checker {
       if (robot != nullptr && robot->is_string() && *robot != "" &&
           !Contains(listed_, robot->get<std::string>())) {
         Add(Index("/policies", i) + "/robot",
-            "one of the scenario's robots " + Quoted(listed_) + " or \"\" (any)", robot->dump());
+            "one of the scenario's robots " + core::QuotedList(listed_) + " or \"\" (any)",
+            robot->dump());
       }
       const Json* gait = Member(&entry, "gait");
       if (gait != nullptr && gait->is_string() && *gait != "" &&
           !Contains(gaits, gait->get<std::string>())) {
         Add(Index("/policies", i) + "/gait",
-            "one of the scenario's gaits " + Quoted(gaits) + " or \"\" (any)", gait->dump());
+            "one of the scenario's gaits " + core::QuotedList(gaits) + " or \"\" (any)",
+            gait->dump());
       }
     }
   }

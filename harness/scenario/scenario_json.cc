@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <type_traits>
 
+#include "harness/core/json_reader.h"
 #include "harness/scenario/scenario_fields.h"
 
 namespace solobench::scenario {
@@ -37,12 +38,6 @@ const Names& NamesOf(sim::PushKind) { return sim::PushKindNames(); }
 const Names& NamesOf(episode::CommandKind) { return episode::CommandKindNames(); }
 const Names& NamesOf(RandomizationPreset) { return RandomizationPresetNames(); }
 const Names& NamesOf(GroupKey) { return GroupKeyNames(); }
-
-std::string Quoted(const Names& names) {
-  std::string out;
-  for (const auto& n : names) out += (out.empty() ? "" : ", ") + Json(n).dump();
-  return out;
-}
 
 [[noreturn]] void Fail(const std::string& ptr, const std::string& expected, const Json& got) {
   throw std::invalid_argument((ptr.empty() ? "" : ptr + ": ") + "expected " + expected + ", got " +
@@ -141,7 +136,7 @@ void Read(const Json& j, const std::string& p, E& out) {
   for (size_t i = 0; i < names.size(); ++i) {
     if (j == names[i]) return void(out = static_cast<E>(i));
   }
-  Fail(p, "one of " + Quoted(names), j);
+  Fail(p, "one of " + core::QuotedList(names), j);
 }
 void Read(const Json& j, const std::string& p, sim::Distribution& out) {
   const std::string expected =

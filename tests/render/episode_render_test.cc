@@ -1,4 +1,5 @@
 #include "render/episode_render.h"
+#include "tests/source_paths.h"
 
 #include <gtest/gtest.h>
 
@@ -12,7 +13,7 @@
 namespace solobench::render {
 namespace {
 
-const std::filesystem::path kRobots = std::filesystem::path(SOLOBENCH_SOURCE_DIR) / "robots";
+using solobench::testing::kRobots;
 
 // A robot standing under PD for `duration_s` on `terrain`.
 RenderSubject Stand(const std::string& robot, double duration_s, sim::TerrainKind terrain) {
@@ -26,7 +27,7 @@ RenderSubject Stand(const std::string& robot, double duration_s, sim::TerrainKin
   return s;
 }
 
-std::filesystem::path TempDir(const std::string& name) {
+std::filesystem::path RenderDir(const std::string& name) {
   const auto dir = std::filesystem::temp_directory_path() /
                    ("solobench_render_" + name + "_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
@@ -86,7 +87,7 @@ TEST_F(EpisodeRenderTest, OneSecondToMp4GifStillsAndPaths) {
   RenderRequest req;
   req.raster.width = 320;
   req.raster.height = 240;
-  req.out_dir = TempDir("video");
+  req.out_dir = RenderDir("video");
   req.stem = "solo8";
   req.mp4 = req.gif = req.paths = true;
   req.stills_s = {0.0, 0.5};
@@ -122,7 +123,7 @@ TEST_F(EpisodeRenderTest, SideBySideTilesTheJobs) {
   RenderRequest req;
   req.raster.width = 160;
   req.raster.height = 120;
-  req.out_dir = TempDir("side");
+  req.out_dir = RenderDir("side");
   req.stem = "pair";
   req.mp4 = true;
   const RenderResult res = RenderEpisodes(
@@ -161,9 +162,9 @@ TEST_F(EpisodeRenderTest, BasePathsShowTheCircle) {
 // Not a timed test: prints the figures (run with --gtest_also_run_disabled_tests).
 TEST_F(EpisodeRenderTest, DISABLED_Benchmark) {
   std::ostringstream out;
-  RenderBenchmark(kRobots, TempDir("bench"), out);
+  RenderBenchmark(kRobots, RenderDir("bench"), out);
   std::cout << out.str();
-  std::filesystem::remove_all(TempDir("bench"));
+  std::filesystem::remove_all(RenderDir("bench"));
 }
 
 }  // namespace

@@ -10,7 +10,7 @@
 namespace solobench::render {
 namespace {
 
-std::filesystem::path TempDir(const std::string& name) {
+std::filesystem::path ImageDir(const std::string& name) {
   const auto dir = std::filesystem::temp_directory_path() /
                    ("solobench_image_io_" + name + "_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
@@ -50,7 +50,7 @@ TEST(ImageIo, PngRoundTrip) {
       p[1] = static_cast<uint8_t>(11 * y);
       p[2] = static_cast<uint8_t>((x * y) ^ 0x5a);
     }
-  const auto file = TempDir("png") / "round_trip.png";
+  const auto file = ImageDir("png") / "round_trip.png";
   WritePng(file, im);
   const Image back = ReadPngRgb(file);
   EXPECT_EQ(back.width, im.width);
@@ -89,7 +89,7 @@ TEST(ImageIo, VideoWriterChecksItsArguments) {
 TEST(ImageIo, MissingFfmpegIsAClearError) {
   setenv("SOLOBENCH_FFMPEG", "/nonexistent/ffmpeg", 1);
   try {
-    VideoWriter w(TempDir("missing") / "x.mp4", 64, 48, 30, VideoFormat::kMp4);
+    VideoWriter w(ImageDir("missing") / "x.mp4", 64, 48, 30, VideoFormat::kMp4);
     FAIL();
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("\"/nonexistent/ffmpeg\" not found"), std::string::npos)
@@ -102,7 +102,7 @@ TEST(ImageIo, FfmpegFailureReportsItsLog) {
   EXPECT_THROW(VideoWriter("/nonexistent-dir/x.mp4", 64, 48, 30, VideoFormat::kMp4),
                std::runtime_error);
   // ffmpeg knows no container for this name: its exit status and message come back
-  const auto dir = TempDir("fail");
+  const auto dir = ImageDir("fail");
   try {
     VideoWriter w(dir / "x.unknown_container", 64, 48, 30, VideoFormat::kMp4);
     w.Write(Image(64, 48));

@@ -1,4 +1,6 @@
 #include "render/rasterizer.h"
+#include "tests/robot_pose.h"
+#include "tests/source_paths.h"
 
 #include <gtest/gtest.h>
 
@@ -9,7 +11,7 @@
 namespace solobench::render {
 namespace {
 
-const std::filesystem::path kRobots = std::filesystem::path(SOLOBENCH_SOURCE_DIR) / "robots";
+using solobench::testing::kRobots;
 
 // no display and no GPU: everything must come from OSMesa on the CPU
 class RasterizerTest : public ::testing::Test {
@@ -17,11 +19,7 @@ class RasterizerTest : public ::testing::Test {
   void SetUp() override { unsetenv("DISPLAY"); }
 };
 
-Eigen::VectorXd DefaultPose(const sim::RobotModel& model) {
-  Eigen::VectorXd q(model.num_dofs());
-  for (int j = 0; j < model.num_dofs(); ++j) q[j] = model.joints[j].default_rad;
-  return q;
-}
+using solobench::testing::DefaultPose;
 
 Eigen::Vector3d PixelRgb(const Image& im, const Eigen::Vector2d& px) {
   const uint8_t* p = im.pixel(static_cast<int>(px.x()), static_cast<int>(px.y()));

@@ -1,4 +1,6 @@
 #include "render/scene.h"
+#include "tests/robot_pose.h"
+#include "tests/source_paths.h"
 
 #include <gtest/gtest.h>
 
@@ -10,7 +12,7 @@
 namespace solobench::render {
 namespace {
 
-const std::filesystem::path kRobots = std::filesystem::path(SOLOBENCH_SOURCE_DIR) / "robots";
+using solobench::testing::kRobots;
 
 // a root pose with translation and a rotation about a skew axis, so frame mix-ups show
 Eigen::Isometry3d SomeRootPose() {
@@ -20,11 +22,7 @@ Eigen::Isometry3d SomeRootPose() {
   return X_WR;
 }
 
-Eigen::VectorXd DefaultPose(const sim::RobotModel& model) {
-  Eigen::VectorXd q(model.num_dofs());
-  for (int j = 0; j < model.num_dofs(); ++j) q[j] = model.joints[j].default_rad;
-  return q;
-}
+using solobench::testing::DefaultPose;
 
 class SceneRobot : public ::testing::TestWithParam<std::string> {};
 

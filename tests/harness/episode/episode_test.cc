@@ -1,4 +1,5 @@
 #include "harness/episode/episode.h"
+#include "tests/source_paths.h"
 
 #include <gtest/gtest.h>
 
@@ -7,7 +8,7 @@
 namespace solobench::episode {
 namespace {
 
-const std::filesystem::path kRobots = std::filesystem::path(SOLOBENCH_SOURCE_DIR) / "robots";
+using solobench::testing::kRobots;
 
 // Holds the default pose with the robot's standing gains (the pd_hold backend's behaviour,
 // without the backends library this layer sits below).

@@ -1,5 +1,6 @@
 // The backends together: each registered under its name by RegisterBackends.
 #include "harness/policy/backends.h"
+#include "tests/source_paths.h"
 
 #include <gtest/gtest.h>
 
@@ -11,7 +12,7 @@ class Backends : public ::testing::Test {
   void SetUp() override { policy::RegisterBackends(); }
 };
 
-const std::filesystem::path kRobots = std::filesystem::path(SOLOBENCH_SOURCE_DIR) / "robots";
+using solobench::testing::kRobots;
 
 TEST_F(Backends, PdHoldTargetsTheDefaultPoseWithStandingGains) {
   const sim::RobotModel m = sim::LoadRobotModel(kRobots, "solo9");

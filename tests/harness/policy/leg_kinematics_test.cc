@@ -1,5 +1,6 @@
 #include "harness/policy/leg_kinematics.h"
 #include "tests/robot_pose.h"
+#include "tests/source_paths.h"
 
 #include <gtest/gtest.h>
 
@@ -8,7 +9,7 @@
 namespace solobench::policy {
 namespace {
 
-const std::filesystem::path kRobots = std::filesystem::path(SOLOBENCH_SOURCE_DIR) / "robots";
+using solobench::testing::kRobots;
 
 LegChain ChainFor(const sim::RobotModel& m, const std::string& leg) {
   std::vector<int> joints;

@@ -1,4 +1,5 @@
 #include "harness/policy/manifest.h"
+#include "tests/source_paths.h"
 
 #include <gtest/gtest.h>
 
@@ -6,7 +7,7 @@ namespace solobench::policy {
 namespace {
 
 using Json = nlohmann::ordered_json;
-const std::filesystem::path kRobots = std::filesystem::path(SOLOBENCH_SOURCE_DIR) / "robots";
+using solobench::testing::kRobots;
 const std::filesystem::path kFile = "/policies/solo8_trot/policy.json";
 
 // legged_gym's solo8 setup.

@@ -6,11 +6,12 @@
 #include <cmath>
 
 #include "harness/sim/robot_model.h"
+#include "tests/source_paths.h"
 
 namespace solobench::policy {
 namespace {
 
-const std::filesystem::path kRobots = std::filesystem::path(SOLOBENCH_SOURCE_DIR) / "robots";
+using solobench::testing::kRobots;
 const double kH = std::sqrt(0.5);  // sin 45° = cos 45°
 
 // The paper's actor: quaternion, commands, joint positions, velocities, previous targets.

@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "tests/harness/policy/onnx_builder.h"
+#include "tests/source_paths.h"
 
 namespace solobench::policy {
 namespace {
@@ -13,7 +14,7 @@ namespace fs = std::filesystem;
 using Json = nlohmann::ordered_json;
 using testing::OnnxBuilder;
 
-const fs::path kRobots = fs::path(SOLOBENCH_SOURCE_DIR) / "robots";
+using solobench::testing::kRobots;
 const fs::path kFixtures = fs::path(SOLOBENCH_SOURCE_DIR) / "tests/harness/policy/fixtures";
 
 std::string ErrorOf(const std::function<void()>& f) {

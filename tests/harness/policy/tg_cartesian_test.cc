@@ -5,11 +5,12 @@
 
 #include "harness/policy/tg_policy.h"
 #include "tests/robot_pose.h"
+#include "tests/source_paths.h"
 
 namespace solobench::policy {
 namespace {
 
-const std::filesystem::path kRobots = std::filesystem::path(SOLOBENCH_SOURCE_DIR) / "robots";
+using solobench::testing::kRobots;
 
 using solobench::testing::DefaultPose;
 

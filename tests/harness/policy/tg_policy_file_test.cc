@@ -3,11 +3,12 @@
 #include <string>
 
 #include "harness/policy/tg_policy.h"
+#include "tests/source_paths.h"
 
 namespace solobench::policy {
 namespace {
 
-const std::filesystem::path kRobots = std::filesystem::path(SOLOBENCH_SOURCE_DIR) / "robots";
+using solobench::testing::kRobots;
 
 TEST(TgPolicyFile, OlderFilesWithoutTheLoopsLoadWithThemOff) {
   const sim::RobotModel m = sim::LoadRobotModel(kRobots, "solo8");

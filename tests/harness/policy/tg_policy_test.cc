@@ -8,11 +8,12 @@
 
 #include "metrics/gait.h"
 #include "tests/robot_pose.h"
+#include "tests/source_paths.h"
 
 namespace solobench::policy {
 namespace {
 
-const std::filesystem::path kRobots = std::filesystem::path(SOLOBENCH_SOURCE_DIR) / "robots";
+using solobench::testing::kRobots;
 
 using solobench::testing::DefaultPose;
 

@@ -11,7 +11,7 @@
 namespace solobench::run {
 namespace {
 
-std::filesystem::path TempDb(const std::string& name) {
+std::filesystem::path ExecutorDb(const std::string& name) {
   const auto dir = solobench::testing::ProcessTempDir("solobench_exec_");
   std::filesystem::remove(dir / name);
   return dir / name;
@@ -33,7 +33,7 @@ std::string Canonical(const std::vector<metrics::EpisodeRecord>& rows) {
 
 std::vector<metrics::EpisodeRecord> RunAll(const std::vector<EpisodeJob>& jobs, int threads,
                                            const std::string& db) {
-  ResultStore store(TempDb(db));
+  ResultStore store(ExecutorDb(db));
   const RunResources res = LoadResources(jobs, testing::RobotsDir());
   RunOptions opt;
   opt.threads = threads;
@@ -53,7 +53,7 @@ TEST(Executor, SameRowsWithOneAndTwoThreads) {
 
 TEST(Executor, ResumeRunsOnlyWhatIsMissing) {
   const auto jobs = testing::ShortJobs(6);
-  const auto path = TempDb("resume.sqlite");
+  const auto path = ExecutorDb("resume.sqlite");
   const RunResources res = LoadResources(jobs, testing::RobotsDir());
   {
     ResultStore store(path);
@@ -81,7 +81,7 @@ TEST(Executor, AThrowingEpisodeIsAnErrorRowAndTheRunGoesOn) {
 
 TEST(Executor, CancelKeepsFinishedEpisodesOnly) {
   const auto jobs = testing::ShortJobs(4);
-  ResultStore store(TempDb("cancel.sqlite"));
+  ResultStore store(ExecutorDb("cancel.sqlite"));
   const RunResources res = LoadResources(jobs, testing::RobotsDir());
   std::atomic<bool> cancel{true};  // already interrupted: nothing may start
   RunOptions opt;

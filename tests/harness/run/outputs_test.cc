@@ -67,7 +67,7 @@ TEST(Formats, AliasesAreCanonicalAndUnknownNamesListTheFormats) {
 }
 
 TEST(Outputs, WritesTheFilesAskedForAndAlwaysTheEpisodeRows) {
-  const fs::path dir = testing::ProcessTempDir("solobench_outputs_") / "files";
+  const fs::path dir = solobench::testing::ProcessTempDir("solobench_outputs_") / "files";
   OutputRequest req;
   req.dir = dir;
   req.formats = {"md", "junit"};
@@ -86,7 +86,7 @@ TEST(Outputs, WritesTheFilesAskedForAndAlwaysTheEpisodeRows) {
 }
 
 TEST(Outputs, PaperTablesComeFromTheScenariosThatDeclareThem) {
-  const fs::path dir = testing::ProcessTempDir("solobench_outputs_") / "paper";
+  const fs::path dir = solobench::testing::ProcessTempDir("solobench_outputs_") / "paper";
   OutputRequest req;
   req.dir = dir;
   req.formats = {"tex"};
@@ -102,7 +102,7 @@ TEST(Outputs, PaperTablesComeFromTheScenariosThatDeclareThem) {
 }
 
 TEST(Outputs, TheConsoleTableFitsATerminalAndNamesTheSummaryMetrics) {
-  const fs::path dir = testing::ProcessTempDir("solobench_outputs_") / "console";
+  const fs::path dir = solobench::testing::ProcessTempDir("solobench_outputs_") / "console";
   OutputRequest req;
   req.dir = dir;
   req.formats = {};

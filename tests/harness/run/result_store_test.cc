@@ -11,7 +11,7 @@
 namespace solobench::run {
 namespace {
 
-std::filesystem::path TempDb(const std::string& name) {
+std::filesystem::path StoreDb(const std::string& name) {
   const auto dir = solobench::testing::ProcessTempDir("solobench_store_");
   const auto p = dir / name;
   std::filesystem::remove(p);
@@ -35,7 +35,7 @@ metrics::EpisodeRecord Record(const std::string& hash, double value) {
 }
 
 TEST(ResultStore, RowsRoundTripBitForBit) {
-  const auto path = TempDb("roundtrip.sqlite");
+  const auto path = StoreDb("roundtrip.sqlite");
   const double awkward = 0.1 + 0.2;  // not exactly representable in decimal
   {
     ResultStore store(path);
@@ -58,7 +58,7 @@ TEST(ResultStore, RowsRoundTripBitForBit) {
 }
 
 TEST(ResultStore, ASecondRowForAHashIsRefusedAndNothingOfItsBatchLands) {
-  const auto path = TempDb("doubles.sqlite");
+  const auto path = StoreDb("doubles.sqlite");
   ResultStore store(path);
   const int64_t run = store.BeginRun("", "{}", 2);
   store.Insert(run, {Record("a", 1)}, {0});

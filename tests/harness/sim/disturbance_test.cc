@@ -3,13 +3,14 @@
 #include <gtest/gtest.h>
 
 #include "harness/sim/simulation.h"
+#include "tests/source_paths.h"
 
 namespace solobench::sim {
 namespace {
 
 using core::Rng;
 
-const std::filesystem::path kRobots = std::filesystem::path(SOLOBENCH_SOURCE_DIR) / "robots";
+using solobench::testing::kRobots;
 
 class Pushes : public ::testing::Test {
  protected:

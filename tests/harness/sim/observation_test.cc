@@ -1,11 +1,12 @@
 #include "harness/sim/observation.h"
+#include "tests/source_paths.h"
 
 #include <gtest/gtest.h>
 
 namespace solobench::sim {
 namespace {
 
-const std::filesystem::path kRobots = std::filesystem::path(SOLOBENCH_SOURCE_DIR) / "robots";
+using solobench::testing::kRobots;
 
 class ObservationTest : public ::testing::Test {
  protected:

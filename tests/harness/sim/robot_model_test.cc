@@ -6,12 +6,13 @@
 #include <cmath>
 
 #include <fstream>
+#include "tests/source_paths.h"
 #include "tests/temp_dir.h"
 
 namespace solobench::sim {
 namespace {
 
-const std::filesystem::path kRobots = std::filesystem::path(SOLOBENCH_SOURCE_DIR) / "robots";
+using solobench::testing::kRobots;
 
 TEST(RobotModel, DofCountsAndJointOrder) {
   const RobotModel solo8 = LoadRobotModel(kRobots, "solo8");

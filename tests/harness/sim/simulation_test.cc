@@ -1,4 +1,5 @@
 #include "harness/sim/simulation.h"
+#include "tests/source_paths.h"
 
 #include <gtest/gtest.h>
 
@@ -7,7 +8,7 @@
 namespace solobench::sim {
 namespace {
 
-const std::filesystem::path kRobots = std::filesystem::path(SOLOBENCH_SOURCE_DIR) / "robots";
+using solobench::testing::kRobots;
 
 // Every bit of the state that a policy or metric could see, per control step.
 std::vector<double> Trajectory(const RobotModel& model, uint64_t seed, int steps) {

@@ -5,13 +5,14 @@
 #include <limits>
 
 #include "harness/sim/simulation.h"
+#include "tests/source_paths.h"
 
 namespace solobench::sim {
 namespace {
 
 using core::EpisodeStatus;
 
-const std::filesystem::path kRobots = std::filesystem::path(SOLOBENCH_SOURCE_DIR) / "robots";
+using solobench::testing::kRobots;
 
 TEST(Termination, StandingRobotKeepsRunning) {
   const RobotModel model = LoadRobotModel(kRobots, "solo8");

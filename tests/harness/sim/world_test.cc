@@ -5,11 +5,12 @@
 #include <cmath>
 
 #include "harness/sim/simulation.h"
+#include "tests/source_paths.h"
 
 namespace solobench::sim {
 namespace {
 
-const std::filesystem::path kRobots = std::filesystem::path(SOLOBENCH_SOURCE_DIR) / "robots";
+using solobench::testing::kRobots;
 
 struct StandCase {
   const char* robot;

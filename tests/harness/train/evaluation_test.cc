@@ -1,4 +1,5 @@
 #include "harness/train/evaluation.h"
+#include "tests/source_paths.h"
 
 #include <gtest/gtest.h>
 
@@ -8,7 +9,7 @@
 namespace solobench::train {
 namespace {
 
-const std::filesystem::path kRobots = std::filesystem::path(SOLOBENCH_SOURCE_DIR) / "robots";
+using solobench::testing::kRobots;
 
 // The hand-set TG alone (no feedback) on solo8 for 6 s: every figure is there, the same on one
 // and two threads (the steady window starts at 5 s), and the printout carries the competence

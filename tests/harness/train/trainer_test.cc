@@ -1,4 +1,5 @@
 #include "harness/train/trainer.h"
+#include "tests/source_paths.h"
 
 #include <gtest/gtest.h>
 
@@ -9,7 +10,7 @@
 namespace solobench::train {
 namespace {
 
-const std::filesystem::path kRobots = std::filesystem::path(SOLOBENCH_SOURCE_DIR) / "robots";
+using solobench::testing::kRobots;
 
 TrainConfig Tiny() {
   TrainConfig c;
