@@ -259,11 +259,9 @@ RobotSpec LoadRobotSpec(const fs::path& robot_json) {
   Json root;
   Names duplicates;
   try {
-    root = core::ParseListingDuplicates(text, &duplicates);
-  } catch (const Json::parse_error& e) {
-    const std::string what = e.what();  // "[json.exception.parse_error.101] parse error at ..."
-    throw std::runtime_error(file + ": expected valid JSON, got " +
-                             what.substr(what.find(']') + 2));
+    root = core::ParseJson(text, &duplicates);
+  } catch (const core::JsonTextError& e) {
+    throw std::runtime_error(file + ": expected valid JSON, got " + e.what());
   }
   for (const auto& ptr : duplicates)
     reader.reader().Error(ptr, "each key once per object", "a duplicate key");

@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "harness/cli/cli.h"
+#include "harness/core/json_reader.h"
 #include "harness/policy/onnx_policy.h"
 #include "harness/policy/tg_policy.h"
 #include "reports/text_table.h"
@@ -58,8 +59,13 @@ std::string ScaleText(const std::vector<double>& scale) {
 // file is parsed once and read from that parse.
 std::optional<policy::TgPolicyParams> TgPolicyIn(const fs::path& file) {
   if (file.extension() != ".json") return std::nullopt;
-  std::ifstream in(file);
-  const auto j = nlohmann::ordered_json::parse(in, nullptr, false);
+  std::string error;
+  core::Json j;
+  try {
+    j = core::ParseJson(core::ReadText(file.string(), &error));
+  } catch (const core::JsonTextError&) {
+    return std::nullopt;  // not JSON at all: the manifest reader says why
+  }
   if (!j.is_object() || j.value("format", "") != "solobench-tg-policy") return std::nullopt;
   try {
     return policy::TgParamsFromJson(j);
@@ -127,14 +133,7 @@ void PrintTgInfo(const fs::path& file, const policy::TgPolicyParams& p) {
 
 // The --obs file: a JSON array of observation vectors, or a single vector (Row checks each).
 nlohmann::json ReadObservations(const fs::path& obs_file) {
-  std::ifstream in(obs_file);
-  if (!in) throw std::runtime_error(obs_file.string() + ": cannot read");
-  nlohmann::json rows;
-  try {
-    rows = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw std::runtime_error(obs_file.string() + ": expected JSON, got a parse error: " + e.what());
-  }
+  nlohmann::json rows = core::ReadJsonFile(obs_file.string());
   if (rows.is_array() && !rows.empty() && rows[0].is_number()) rows = {rows};  // one vector
   if (!rows.is_array() || rows.empty() || !rows[0].is_array())
     throw std::runtime_error(obs_file.string() + ": expected a JSON array of observation vectors");

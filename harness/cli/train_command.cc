@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "harness/cli/cli.h"
+#include "harness/core/json_reader.h"
 #include "harness/sim/robot_model.h"
 #include "harness/train/evaluation.h"
 #include "harness/train/trainer.h"
@@ -48,9 +49,7 @@ int Evaluate(const TrainCliOptions& o, const GlobalOptions& global) {
 int Train(const TrainCliOptions& o, const GlobalOptions& global, const std::string& cmdline) {
   train::TrainConfig c;
   if (!o.config.empty()) {
-    std::ifstream in(o.config);
-    if (!in) throw std::runtime_error(o.config + ": cannot read training config");
-    c = train::TrainConfigFromJson(nlohmann::ordered_json::parse(in), o.config);
+    c = train::TrainConfigFromJson(core::ReadJsonFile(o.config), o.config);
   }
   if (!o.robot.empty()) c.robot = o.robot;
   if (!o.gait.empty()) c.gait = o.gait;

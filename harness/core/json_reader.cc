@@ -45,17 +45,69 @@ std::string Pointer(const std::string& parent, size_t index) {
   return parent + "/" + std::to_string(index);
 }
 
-std::string ReadText(const std::string& path, std::string* error) {
+std::string ReadText(const std::string& path, std::string* error, std::uintmax_t max_bytes) {
   std::error_code ec;
-  if (!fs::exists(path, ec)) return *error = "no such file", "";
-  if (fs::is_directory(path, ec)) return *error = "a directory", "";
+  const fs::file_status st = fs::status(path, ec);
+  if (ec || !fs::exists(st)) return *error = "no such file", "";
+  if (fs::is_directory(st)) return *error = "a directory", "";
+  if (!fs::is_regular_file(st)) return *error = "not a regular file", "";
+  const std::uintmax_t size = fs::file_size(path, ec);
+  if (!ec && size > max_bytes) {
+    std::ostringstream what;
+    what.precision(3);
+    what << "a file of " << static_cast<double>(size) / 1e6 << " MB (at most "
+         << static_cast<double>(max_bytes) / 1e6 << " MB are read)";
+    return *error = what.str(), "";
+  }
   std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  if (!(in && text << in.rdbuf())) return *error = std::strerror(errno), "";
-  return text.str();
+  if (!in) return *error = std::strerror(errno), "";
+  std::string text(static_cast<size_t>(ec ? 0 : size), '\0');
+  if (!text.empty() && !in.read(text.data(), static_cast<std::streamsize>(text.size())))
+    return *error = "a read error", "";
+  return text;
 }
 
-Json ParseListingDuplicates(const std::string& text, Names* duplicates) {
+namespace {
+
+// Throws when `text` nests arrays and objects deeper than `max_depth`, naming where.
+void CheckDepth(const std::string& text, int max_depth) {
+  int depth = 0, line = 1, column = 0;
+  bool in_string = false, escaped = false;
+  for (char c : text) {
+    ++column;
+    if (c == '\n') line += 1, column = 0;
+    if (in_string) {
+      if (escaped)
+        escaped = false;
+      else if (c == '\\')
+        escaped = true;
+      else if (c == '"')
+        in_string = false;
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '[' || c == '{') {
+      if (++depth > max_depth) {
+        throw JsonTextError("nesting deeper than " + std::to_string(max_depth) +
+                            " levels at line " + std::to_string(line) + ", column " +
+                            std::to_string(column));
+      }
+    } else if (c == ']' || c == '}') {
+      --depth;
+    }
+  }
+}
+
+// nlohmann's message without its "[json.exception.parse_error.101] " tag.
+std::string Untagged(const std::string& what) {
+  const size_t close = what.find("] ");
+  return close == std::string::npos ? what : what.substr(close + 2);
+}
+
+}  // namespace
+
+Json ParseJson(const std::string& text, Names* duplicates, int max_depth) {
+  if (text.find_first_not_of(" \t\r\n") == std::string::npos) throw JsonTextError("an empty file");
+  CheckDepth(text, max_depth);
   struct Frame {
     std::string ptr;
     bool object;
@@ -70,7 +122,8 @@ Json ParseListingDuplicates(const std::string& text, Names* duplicates) {
     return f.object ? Pointer(f.ptr, f.key) : Pointer(f.ptr, static_cast<size_t>(++f.index));
   };
   using Event = Json::parse_event_t;
-  return Json::parse(text, [&](int, Event event, Json& parsed) {
+  auto callback = [&](int, Event event, Json& parsed) {
+    if (duplicates == nullptr) return true;
     if (event == Event::object_start || event == Event::array_start) {
       stack.push_back({element_ptr(), event == Event::object_start, -1, "", {}});
     } else if (event == Event::object_end || event == Event::array_end) {
@@ -83,7 +136,23 @@ Json ParseListingDuplicates(const std::string& text, Names* duplicates) {
       if (!f.keys.insert(f.key).second) duplicates->push_back(Pointer(f.ptr, f.key));
     }
     return true;
-  });
+  };
+  try {
+    return Json::parse(text, callback);
+  } catch (const nlohmann::json::exception& e) {  // a parse error, or a number out of range
+    throw JsonTextError(Untagged(e.what()));
+  }
+}
+
+Json ReadJsonFile(const std::string& path) {
+  std::string error;
+  const std::string text = ReadText(path, &error);
+  if (!error.empty()) throw std::runtime_error(path + ": expected a readable file, got " + error);
+  try {
+    return ParseJson(text);
+  } catch (const JsonTextError& e) {
+    throw std::runtime_error(path + ": expected valid JSON, got " + e.what());
+  }
 }
 
 bool Range::Contains(double x) const {

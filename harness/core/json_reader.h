@@ -52,11 +52,34 @@ std::string Pointer(const std::string& parent, size_t index);
 
 // ---- files ---------------------------------------------------------------------------------
 
-// The whole file; on failure returns "" and sets *error ("no such file", "a directory", ...).
-std::string ReadText(const std::string& path, std::string* error);
-// Parses `text` (throws nlohmann's parse_error), listing in `duplicates` the JSON pointers of
-// object keys given twice, which nlohmann would otherwise merge without a word.
-Json ParseListingDuplicates(const std::string& text, Names* duplicates);
+// What solobench reads as JSON is bounded, so that no file, however broken or hostile, can
+// exhaust the stack or the memory: legitimate files are at most 8 levels deep and 60 KB.
+inline constexpr int kMaxJsonDepth = 64;                    // nested arrays and objects
+inline constexpr std::uintmax_t kMaxTextBytes = 16u << 20;  // 16 MiB
+
+// A file's whole text, or "" with *error set to why not: "no such file", "a directory", "not a
+// regular file" (a device or a pipe would be read without end), "a file of 17.3 MB (at most
+// 16 MB are read)", or the system's reason. An empty file is read: it is "" with no error.
+std::string ReadText(const std::string& path, std::string* error,
+                     std::uintmax_t max_bytes = kMaxTextBytes);
+
+// Thrown by ParseJson, its message the "got" half of a line: "an empty file", "nesting deeper
+// than 64 levels at line 3, column 9", "a syntax error at line 1, column 2: ...", "a number
+// too large for a double: 1e999".
+class JsonTextError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Parses `text`, first checking its depth in one linear pass (nlohmann's parser and every
+// walk over its result recurse). When `duplicates` is given, lists the JSON pointers of object
+// keys given twice, which nlohmann would otherwise merge without a word.
+Json ParseJson(const std::string& text, Names* duplicates = nullptr, int max_depth = kMaxJsonDepth);
+
+// ReadText, then ParseJson, for readers that stop at the first problem. Throws
+// std::runtime_error "FILE: expected a readable file, got a directory" or "FILE: expected
+// valid JSON, got an empty file".
+Json ReadJsonFile(const std::string& path);
 
 // ---- values --------------------------------------------------------------------------------
 

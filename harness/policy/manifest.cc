@@ -180,9 +180,9 @@ PolicyManifest ParsePolicyManifest(const std::string& text, const fs::path& file
   Json root;
   std::vector<std::string> duplicates;
   try {
-    root = core::ParseListingDuplicates(text, &duplicates);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw std::runtime_error(name + ": expected JSON, got a parse error: " + e.what());
+    root = core::ParseJson(text, &duplicates);
+  } catch (const core::JsonTextError& e) {
+    throw std::runtime_error(name + ": expected valid JSON, got " + e.what());
   }
   ManifestReader reader(name, m);
   for (const auto& d : duplicates) reader.reader().Error(d, "a key given once", "a duplicate");
@@ -195,7 +195,7 @@ PolicyManifest ParsePolicyManifest(const std::string& text, const fs::path& file
 PolicyManifest LoadPolicyManifest(const fs::path& file) {
   std::string error;
   const std::string text = core::ReadText(file.string(), &error);
-  if (!error.empty()) throw std::runtime_error(file.string() + ": cannot read (" + error + ")");
+  if (!error.empty()) throw std::runtime_error(file.string() + ": expected a readable file, got " + error);
   return ParsePolicyManifest(text, file);
 }
 

@@ -2,6 +2,7 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "harness/core/json_reader.h"
 #include "harness/policy/backends.h"
 
 namespace solobench::policy {
@@ -18,9 +19,8 @@ class Replay : public episode::Policy {
     nlohmann::ordered_json rows =
         spec.params.contains("targets_rad") ? spec.params["targets_rad"] : nlohmann::ordered_json();
     if (rows.is_null()) {
-      std::ifstream in(spec.file);
-      if (!in) throw std::runtime_error(spec.file + ": cannot read replay file");
-      rows = nlohmann::ordered_json::parse(in).at("targets_rad");
+      const core::Json doc = core::ReadJsonFile(spec.file);
+      if (doc.is_object() && doc.contains("targets_rad")) rows = doc["targets_rad"];
     }
     if (!rows.is_array() || rows.empty())
       throw std::invalid_argument("replay: targets_rad must be a non-empty array of rows");

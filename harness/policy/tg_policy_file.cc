@@ -223,10 +223,9 @@ void SaveTgPolicy(const TgPolicyParams& p, const std::filesystem::path& file) {
 }
 
 TgPolicyParams LoadTgPolicy(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  if (!in) throw std::runtime_error(file.string() + ": cannot read tg policy");
+  const core::Json doc = core::ReadJsonFile(file.string());
   try {
-    return TgParamsFromJson(nlohmann::ordered_json::parse(in));
+    return TgParamsFromJson(doc);
   } catch (const nlohmann::json::exception& e) {
     throw std::runtime_error(file.string() + ": " + e.what());
   }

@@ -90,10 +90,9 @@ class Loader {
       if (!error.empty()) return Report(index, s, "", "a readable scenario file", error);
       Names duplicates;
       try {
-        s.doc = core::ParseListingDuplicates(text, &duplicates);
-      } catch (const Json::parse_error& e) {
-        const std::string what = e.what();  // "[json.exception.parse_error.101] parse error..."
-        return Report(index, s, "", "valid JSON", what.substr(what.find(']') + 2));
+        s.doc = core::ParseJson(text, &duplicates);
+      } catch (const core::JsonTextError& e) {
+        return Report(index, s, "", "valid JSON", e.what());
       }
       for (const auto& ptr : duplicates) {
         found_.push_back({{ptr, "each key once per object", "a duplicate key"}, index});

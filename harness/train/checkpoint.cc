@@ -1,4 +1,5 @@
 #include "harness/train/checkpoint.h"
+#include "harness/core/json_reader.h"
 
 #include <fstream>
 #include <iomanip>
@@ -80,13 +81,11 @@ Json ResultKey(const TrainConfig& c) {
 
 Parent LoadParent(const TrainConfig& c, int dim, int in_dim, int bias_size) {
   const std::string& file = c.init_from;
-  std::ifstream in(file);
-  if (!in) throw std::invalid_argument("init_from: cannot read " + file);
   Json ck;
   try {
-    ck = Json::parse(in);
-  } catch (const nlohmann::json::exception& e) {
-    throw std::invalid_argument("init_from: " + file + " is not JSON: " + e.what());
+    ck = core::ReadJsonFile(file);
+  } catch (const std::runtime_error& e) {
+    throw std::invalid_argument(std::string("init_from: ") + e.what());
   }
   if (!ck.is_object() || ck.value("format", "") != "solobench-ars-checkpoint")
     throw std::invalid_argument("init_from: " + file + " is not a solobench training checkpoint");

@@ -1,4 +1,5 @@
 #include "harness/train/trainer.h"
+#include "harness/core/json_reader.h"
 
 #include <chrono>
 #include <cmath>
@@ -197,8 +198,7 @@ class Trainer {
   }
 
   void Resume() {
-    std::ifstream in(ckpt_file_);
-    const Json ck = Json::parse(in);
+    const Json ck = core::ReadJsonFile(ckpt_file_.string());
     if (ck.at("result_key") != ResultKey(c_))
       throw std::invalid_argument(ckpt_file_.string() +
                                   ": checkpoint was made with different settings");

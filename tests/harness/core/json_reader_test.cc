@@ -159,10 +159,10 @@ TEST(JsonReader, PointersEscapeTheirTokens) {
 
 TEST(JsonReader, ParseListsDuplicateKeys) {
   Names duplicates;
-  const Json j = ParseListingDuplicates(R"({"a": [{"b": 1, "b": 2}], "a": 3})", &duplicates);
+  const Json j = ParseJson(R"({"a": [{"b": 1, "b": 2}], "a": 3})", &duplicates);
   EXPECT_EQ(duplicates, (Names{"/a/0/b", "/a"}));
   EXPECT_EQ(j.at("a"), 3);
-  EXPECT_THROW(ParseListingDuplicates("{", &duplicates), Json::parse_error);
+  EXPECT_THROW(ParseJson("{", &duplicates), JsonTextError);
 }
 
 TEST(JsonReader, ReadTextSaysWhyAFileCannotBeRead) {
@@ -179,6 +179,73 @@ TEST(JsonReader, ReadTextSaysWhyAFileCannotBeRead) {
   EXPECT_EQ(ReadText(file.string(), &error), "{}");
   EXPECT_EQ(error, "");
   std::filesystem::remove(file);
+}
+
+TEST(JsonReader, ReadTextRefusesDevicesAndFilesOverTheLimit) {
+  std::string error;
+  EXPECT_EQ(ReadText("/dev/zero", &error), "");  // would read without end
+  EXPECT_EQ(error, "not a regular file");
+  const auto file = std::filesystem::path(::testing::TempDir()) / "solobench_json_big.json";
+  std::ofstream(file) << std::string(2500, ' ');
+  error.clear();
+  EXPECT_EQ(ReadText(file.string(), &error, 2000), "");
+  EXPECT_EQ(error, "a file of 0.0025 MB (at most 0.002 MB are read)");
+  error.clear();
+  EXPECT_EQ(ReadText(file.string(), &error, 2500).size(), 2500u);
+  EXPECT_EQ(error, "");
+  std::ofstream(file, std::ios::trunc).flush();
+  EXPECT_EQ(ReadText(file.string(), &error), "");  // empty is not an error of reading
+  EXPECT_EQ(error, "");
+  std::filesystem::remove(file);
+}
+
+std::string ParseProblem(const std::string& text, int max_depth = kMaxJsonDepth) {
+  try {
+    ParseJson(text, nullptr, max_depth);
+  } catch (const JsonTextError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(JsonReader, ParseNamesEmptyTextAndNumbersOutOfRange) {
+  EXPECT_EQ(ParseProblem(""), "an empty file");
+  EXPECT_EQ(ParseProblem(" \n\t "), "an empty file");
+  EXPECT_EQ(ParseProblem("[1e999]"), "number overflow parsing '1e999'");
+  EXPECT_EQ(ParseProblem("{\"a\": }"),
+            "parse error at line 1, column 7: syntax error while parsing value - unexpected '}'; "
+            "expected '[', '{', or a literal");
+}
+
+TEST(JsonReader, ParseRefusesNestingDeeperThanTheLimitSayingWhere) {
+  EXPECT_EQ(ParseProblem("[[[1]]]", 3), "");
+  EXPECT_EQ(ParseProblem("{\"a\":\n [[[1]]]}", 3),
+            "nesting deeper than 3 levels at line 2, column 4");
+  // brackets inside strings, escaped quotes included, are not nesting
+  EXPECT_EQ(ParseProblem(R"(["[[[\"[[[", "{{{"])", 1), "");
+  // far deeper than the stack allows when parsed recursively: refused in one linear pass
+  const int depth = 200000;
+  EXPECT_EQ(ParseProblem(std::string(depth, '[') + std::string(depth, ']')),
+            "nesting deeper than 64 levels at line 1, column 65");
+}
+
+TEST(JsonReader, ReadJsonFileNamesTheFileAndWhy) {
+  const auto file = std::filesystem::path(::testing::TempDir()) / "solobench_json_empty.json";
+  std::ofstream(file, std::ios::trunc).flush();
+  try {
+    ReadJsonFile(file.string());
+    ADD_FAILURE() << "an empty file parsed";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()), file.string() + ": expected valid JSON, got an empty file");
+  }
+  std::filesystem::remove(file);
+  try {
+    ReadJsonFile(file.string());
+    ADD_FAILURE() << "a missing file read";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()),
+              file.string() + ": expected a readable file, got no such file");
+  }
 }
 
 }  // namespace

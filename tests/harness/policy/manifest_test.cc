@@ -192,13 +192,13 @@ TEST(PolicyManifest, UnreadableAndUnparsableFiles) {
     LoadPolicyManifest("/nonexistent/policy.json");
     FAIL();
   } catch (const std::runtime_error& e) {
-    EXPECT_STREQ(e.what(), "/nonexistent/policy.json: cannot read (no such file)");
+    EXPECT_STREQ(e.what(), "/nonexistent/policy.json: expected a readable file, got no such file");
   }
   try {
     ParsePolicyManifest("{\"robot\": ", kFile);
     FAIL();
   } catch (const std::runtime_error& e) {
-    EXPECT_EQ(std::string(e.what()).rfind(kFile.string() + ": expected JSON, got a parse error", 0),
+    EXPECT_EQ(std::string(e.what()).rfind(kFile.string() + ": expected valid JSON, got parse error", 0),
               0u)
         << e.what();
   }

@@ -102,7 +102,8 @@ TEST_F(PlanTest, APolicyItsBackendCannotReadIsRefusedBeforeAnyEpisode) {
   ASSERT_EQ(plan_.problems.size(), 2u) << out_;
   const std::string head = ": /policy: expected a policy that loads for solo9 trot, got ";
   // an ONNX file's manifest is looked up beside it (policy.json), and there is none
-  EXPECT_EQ(plan_.problems[0], passwd + head + "/etc/policy.json: cannot read (no such file)");
+  EXPECT_EQ(plan_.problems[0],
+            passwd + head + "/etc/policy.json: expected a readable file, got no such file");
   EXPECT_EQ(plan_.problems[1].rfind(backend + head, 0), 0u) << plan_.problems[1];
   EXPECT_NE(plan_.problems[1].find("nosuch"), std::string::npos) << plan_.problems[1];
 }

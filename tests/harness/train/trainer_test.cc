@@ -324,7 +324,7 @@ TEST(Trainer, InitFromRefusesAParentThatDoesNotFit) {
   child.init_from = (parent_dir / "policy.json").string();
   refused(child, "misfit_file", "is not a solobench training checkpoint");
   child.init_from = (parent_dir / "missing.json").string();
-  refused(child, "misfit_missing", "cannot read");
+  refused(child, "misfit_missing", "expected a readable file, got no such file");
 }
 
 }  // namespace
