@@ -1,4 +1,5 @@
 #include "render/episode_render.h"
+#include "harness/core/output_file.h"
 
 #include <algorithm>
 #include <chrono>
@@ -250,7 +251,7 @@ RenderResult RenderEpisodes(const std::vector<RenderSubject>& subjects,
                             const RenderRequest& request) {
   if (subjects.empty()) throw std::invalid_argument("RenderEpisodes: no episode to render");
   RenderResult result;
-  std::filesystem::create_directories(request.out_dir);
+  core::CreateDirectories(request.out_dir);
 
   // replay: the same job and seed give the same episode as the stored run
   auto t0 = Clock::now();
@@ -285,15 +286,16 @@ RenderResult RenderEpisodes(const std::vector<RenderSubject>& subjects,
     const int height = request.raster.height;
     std::vector<std::unique_ptr<VideoWriter>> writers;
     std::vector<std::filesystem::path> files;
+    // encoded under temporary names and renamed once whole: a failed encode keeps old videos
     if (request.mp4) {
       files.push_back(request.out_dir / (request.stem + ".mp4"));
-      writers.push_back(std::make_unique<VideoWriter>(files.back(), width, height, request.fps,
-                                                      VideoFormat::kMp4));
+      writers.push_back(std::make_unique<VideoWriter>(core::TemporaryBeside(files.back()), width,
+                                                      height, request.fps, VideoFormat::kMp4));
     }
     if (request.gif) {
       files.push_back(request.out_dir / (request.stem + ".gif"));
-      writers.push_back(std::make_unique<VideoWriter>(files.back(), width, height, request.fps,
-                                                      VideoFormat::kGif));
+      writers.push_back(std::make_unique<VideoWriter>(core::TemporaryBeside(files.back()), width,
+                                                      height, request.fps, VideoFormat::kGif));
     }
     DrawRecorded(episodes, request.raster, request.camera, request.trail, request.fps,
                  [&](const Image& frame) {
@@ -301,7 +303,10 @@ RenderResult RenderEpisodes(const std::vector<RenderSubject>& subjects,
                    ++result.frames;
                  });
     for (auto& w : writers) w->Close();
-    for (const auto& f : files) result.written.push_back(f);
+    for (const auto& f : files) {
+      core::CommitTemporary(core::TemporaryBeside(f), f);
+      result.written.push_back(f);
+    }
   }
 
   if (request.paths) {

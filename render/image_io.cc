@@ -1,4 +1,5 @@
 #include "render/image_io.h"
+#include "harness/core/output_file.h"
 
 #include <fcntl.h>
 #include <png.h>
@@ -71,32 +72,35 @@ void WritePng(const std::filesystem::path& file, const Image& image) {
     throw std::invalid_argument("WritePng: " + file.string() + ": image is " +
                                 std::to_string(image.width) + "x" + std::to_string(image.height) +
                                 " with " + std::to_string(image.rgb.size()) + " bytes");
-  FILE* f = std::fopen(file.c_str(), "wb");
-  if (!f) throw std::runtime_error("cannot write " + file.string() + ": " + std::strerror(errno));
-  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
-  png_infop info = png ? png_create_info_struct(png) : nullptr;
-  if (!png || !info) {
-    png_destroy_write_struct(&png, nullptr);
-    std::fclose(f);
-    throw std::runtime_error("cannot write " + file.string() + ": libpng initialisation failed");
-  }
-  if (setjmp(png_jmpbuf(png))) {
+  // written beside and renamed into place: a failed write keeps the old image
+  core::WriteThroughTemporary(file, [&](const std::filesystem::path& tmp) {
+    FILE* f = std::fopen(tmp.c_str(), "wb");
+    if (!f) throw core::WriteError(file.string() + ": cannot write (" + std::strerror(errno) + ")");
+    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+    png_infop info = png ? png_create_info_struct(png) : nullptr;
+    if (!png || !info) {
+      png_destroy_write_struct(&png, nullptr);
+      std::fclose(f);
+      throw std::runtime_error("cannot write " + file.string() + ": libpng initialisation failed");
+    }
+    if (setjmp(png_jmpbuf(png))) {
+      png_destroy_write_struct(&png, &info);
+      std::fclose(f);
+      throw core::WriteError(file.string() + ": cannot write (libpng error)");
+    }
+    png_init_io(png, f);
+    png_set_compression_level(png, 1);
+    png_set_IHDR(png, info, static_cast<png_uint_32>(image.width),
+                 static_cast<png_uint_32>(image.height), 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
+                 PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+    png_write_info(png, info);
+    for (int y = 0; y < image.height; ++y)
+      png_write_row(png, const_cast<png_bytep>(image.pixel(0, y)));
+    png_write_end(png, nullptr);
     png_destroy_write_struct(&png, &info);
-    std::fclose(f);
-    throw std::runtime_error("cannot write " + file.string() + ": libpng error");
-  }
-  png_init_io(png, f);
-  png_set_compression_level(png, 1);
-  png_set_IHDR(png, info, static_cast<png_uint_32>(image.width),
-               static_cast<png_uint_32>(image.height), 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
-               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-  png_write_info(png, info);
-  for (int y = 0; y < image.height; ++y)
-    png_write_row(png, const_cast<png_bytep>(image.pixel(0, y)));
-  png_write_end(png, nullptr);
-  png_destroy_write_struct(&png, &info);
-  if (std::fclose(f) != 0)
-    throw std::runtime_error("cannot write " + file.string() + ": " + std::strerror(errno));
+    if (std::fclose(f) != 0)
+      throw core::WriteError(file.string() + ": cannot write (" + std::strerror(errno) + ")");
+  });
 }
 
 Image TileHorizontally(const std::vector<Image>& images) {

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "harness/core/output_file.h"
 #include "reports/plots.h"
 #include "reports/process.h"
 
@@ -15,12 +16,6 @@ namespace solobench::reports::detail {
 namespace {
 
 namespace fs = std::filesystem;
-
-void WriteFile(const fs::path& p, const std::string& text) {
-  std::ofstream out(p, std::ios::binary);
-  out << text;
-  if (!out) throw std::runtime_error(p.string() + ": cannot write");
-}
 
 std::string Trim(const std::string& s) {
   const auto b = s.find_first_not_of(" \t\r\n");
@@ -88,14 +83,14 @@ PlotResult Draw(Figure& f, const fs::path& dir, const std::string& base,
                                 "\")");
   if (!options.svg && !options.png)
     throw std::invalid_argument("PlotOptions: neither svg nor png asked for");
-  fs::create_directories(dir);
+  core::CreateDirectories(dir);
   PlotResult r;
   r.title = f.title;
   r.series = f.series;
   r.skipped = f.skipped;
   r.script = dir / (base + ".gp");
   r.data = dir / (base + ".dat");
-  WriteFile(r.data, f.data.str());
+  core::WriteFileAtomically(r.data, f.data.str());
 
   std::string formats;
   if (options.svg) formats += "svg";
@@ -107,6 +102,7 @@ PlotResult Draw(Figure& f, const fs::path& dir, const std::string& base,
      << "# Edit and run `gnuplot " << base << ".gp` in this folder to restyle the figure.\n"
      << "set encoding utf8\n"
      << "data = " << Quote(base + ".dat") << "\n"
+     << "if (!exists(\"out\")) out = " << Quote(base) << "\n"
      << "do for [fmt in " << Quote(formats) << "] {\n"
      << "  if (fmt eq \"svg\") {\n"
      << "    set terminal svg size " << size
@@ -119,23 +115,28 @@ PlotResult Draw(Figure& f, const fs::path& dir, const std::string& base,
      << "      set terminal png size " << size << " noenhanced\n"
      << "    }\n"
      << "  }\n"
-     << "  set output " << Quote(base + ".") << " . fmt\n"
+     << "  set output out . \".\" . fmt\n"
      << "  set title " << Quote(f.title) << "\n"
      << "  set grid\n";
   for (const auto& line : f.body) gp << "  " << line << "\n";
   gp << "  unset output\n"
      << "}\n";
-  WriteFile(r.script, gp.str());
+  core::WriteFileAtomically(r.script, gp.str());
 
-  const ProcessResult run = RunProcess({options.gnuplot, base + ".gp"}, dir);
-  if (run.exit_status != 0 || !Trim(run.err).empty())
-    throw std::runtime_error("gnuplot " + r.script.string() + " failed (exit status " +
-                             std::to_string(run.exit_status) + "): " + Trim(run.err));
+  // drawn under a temporary name, then renamed: a failed gnuplot leaves the old figure
+  const std::string out = core::TemporaryBeside(dir / (base + ".svg")).stem().string();
+  const ProcessResult run =
+      RunProcess({options.gnuplot, "-e", "out = " + Quote(out), base + ".gp"}, dir);
   if (options.svg) r.svg = dir / (base + ".svg");
   if (options.png) r.png = dir / (base + ".png");
+  if (run.exit_status != 0 || !Trim(run.err).empty()) {
+    std::error_code ec;
+    for (const char* ext : {".svg", ".png"}) fs::remove(dir / (out + ext), ec);
+    throw std::runtime_error("gnuplot " + r.script.string() + " failed (exit status " +
+                             std::to_string(run.exit_status) + "): " + Trim(run.err));
+  }
   for (const auto& p : {r.svg, r.png})
-    if (!p.empty() && (!fs::exists(p) || fs::file_size(p) == 0))
-      throw std::runtime_error("gnuplot " + r.script.string() + " wrote no " + p.string());
+    if (!p.empty()) core::CommitTemporary(dir / (out + p.extension().string()), p);
   return r;
 }
 

@@ -1,4 +1,5 @@
 #include "reports/html_report.h"
+#include "harness/core/output_file.h"
 
 #include "reports/junit_reporter.h"
 
@@ -207,7 +208,7 @@ std::vector<fs::path> HtmlReport::Files() const {
 HtmlReport WriteHtmlReport(const std::vector<metrics::EpisodeRecord>& records,
                            const RunContext& context, const HtmlReportRequest& request,
                            const fs::path& html_dir) {
-  fs::create_directories(html_dir);
+  core::CreateDirectories(html_dir);
   HtmlReport report;
   report.index = html_dir / "index.html";
 
@@ -231,8 +232,8 @@ HtmlReport WriteHtmlReport(const std::vector<metrics::EpisodeRecord>& records,
   });
   for (const auto& r : renders) {
     const fs::path to = html_dir / "renders" / r;
-    fs::create_directories(to.parent_path());
-    fs::copy_file(renders_dir / r, to, fs::copy_options::overwrite_existing);
+    core::CreateDirectories(to.parent_path());
+    core::CopyFileAtomically(renders_dir / r, to);
     report.renders.push_back(to);
   }
 
@@ -318,9 +319,7 @@ HtmlReport WriteHtmlReport(const std::vector<metrics::EpisodeRecord>& records,
   }
 
   out << "<script>" << kImageCheck << "</script>\n</body>\n</html>\n";
-  std::ofstream file(report.index, std::ios::binary);
-  file << out.str();
-  if (!file) throw std::runtime_error(report.index.string() + ": cannot write");
+  core::WriteFileAtomically(report.index, out.str());
   return report;
 }
 

@@ -2,6 +2,7 @@
 
 #include <iostream>
 
+#include "harness/core/output_file.h"
 #include "harness/policy/backends.h"
 #include "robots/robot_spec.h"
 
@@ -33,10 +34,17 @@ int Main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // --help and --version are "errors" of CLI11's that exit 0; every other one is bad input
+    return app.exit(e) == 0 ? kExitOk : kExitBadInput;
+  } catch (const core::WriteError& e) {
+    std::cerr << "solobench: error: " << e.what() << "\n";
+    return kExitWriteFailed;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "solobench: error: out of memory\n";
+    return kExitBadInput;
   } catch (const std::exception& e) {
     std::cerr << "solobench: error: " << e.what() << "\n";
-    return 2;
+    return kExitBadInput;
   }
   return exit_code;
 }

@@ -5,8 +5,10 @@
 #include <algorithm>
 #include <fstream>
 #include <iostream>
+#include <optional>
 
 #include "harness/cli/cli.h"
+#include "harness/core/output_file.h"
 #include "harness/run/outputs.h"
 #include "harness/run/result_store.h"
 #include "reports/csv_reporter.h"
@@ -86,12 +88,10 @@ void AddReportCommand(CLI::App& app, const GlobalOptions& global, int& exit_code
   ex->add_option("-o,--output", *output, "file to write (default: standard output)");
   ex->callback([=, &exit_code] {
     run::ResultStore store(StoreIn(*dir), run::ResultStore::Mode::kReadOnly);
-    std::ofstream file;
-    if (!output->empty()) {
-      file.open(*output, std::ios::binary);
-      if (!file) throw std::runtime_error(*output + ": cannot write");
-    }
-    std::ostream& out = output->empty() ? std::cout : file;
+    // a file is written whole or not at all; standard output streams
+    std::optional<core::OutputFile> file;
+    if (!output->empty()) file.emplace(*output);
+    std::ostream& out = file ? file->stream() : std::cout;
     const auto records = store.Records();
     if (*format == "csv") {
       reports::CsvReporter csv(out, reports::CsvOptions{false});
@@ -101,6 +101,7 @@ void AddReportCommand(CLI::App& app, const GlobalOptions& global, int& exit_code
     } else {
       for (const auto& r : records) out << reports::ToJson(r).dump() << "\n";
     }
+    if (file) file->Commit();
     exit_code = 0;
   });
 }

@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "harness/cli/cli.h"
+#include "harness/core/output_file.h"
 #include "harness/run/outputs.h"
 #include "harness/run/plan.h"
 #include "render/episode_render.h"
@@ -34,11 +35,12 @@ void OnSigint(int) {
 void WriteTrajectoryIndex(const std::vector<metrics::EpisodeRecord>& records,
                           const std::filesystem::path& dir) {
   if (!std::filesystem::exists(dir)) return;
-  std::ofstream out(dir / "index.csv", std::ios::binary);
-  reports::WriteTrajectoryIndexHeader(out);
+  core::OutputFile index(dir / "index.csv");
+  reports::WriteTrajectoryIndexHeader(index.stream());
   for (const auto& r : records)
     if (std::filesystem::exists(dir / (r.job_hash + ".csv")))
-      reports::WriteTrajectoryIndexLine(r, r.job_hash + ".csv", out);
+      reports::WriteTrajectoryIndexLine(r, r.job_hash + ".csv", index.stream());
+  index.Commit();
 }
 
 struct RunCliOptions {
@@ -94,6 +96,24 @@ void RenderChosen(const std::vector<run::EpisodeJob>& jobs,
     std::cerr << "rendered " << rendered << " episodes into " << (dir / "renders").string() << "\n";
 }
 
+// A run with broken episodes never passes silently: exit 1 and say how many and why.
+int ReportErrorEpisodes(const std::vector<metrics::EpisodeRecord>& records,
+                        const std::filesystem::path& dir) {
+  size_t errors = 0;
+  const metrics::EpisodeRecord* first = nullptr;
+  for (const auto& r : records) {
+    if (r.status != core::EpisodeStatus::kError) continue;
+    if (!first) first = &r;
+    ++errors;
+  }
+  if (errors == 0) return kExitOk;
+  std::cerr << "solobench run: " << errors << " of " << records.size()
+            << " episodes ended in error (first: " << first->robot << " " << first->variant << " "
+            << first->gait << " " << first->condition_label << ": " << first->reason
+            << "); their rows are in " << (dir / "results.sqlite").string() << "\n";
+  return kExitFailed;
+}
+
 int Run(const RunCliOptions& o, const GlobalOptions& global, const std::vector<std::string>& argv) {
   run::PlanOptions plan_options;
   plan_options.sets = o.sets;
@@ -134,7 +154,7 @@ int Run(const RunCliOptions& o, const GlobalOptions& global, const std::vector<s
   if (std::filesystem::exists(db) && !o.resume)
     throw std::runtime_error(db.string() +
                              " exists: add --resume to continue that run, or choose another --out");
-  std::filesystem::create_directories(dir);
+  core::CreateDirectories(dir);
 
   run::ResultStore store(db);
   const int64_t run_id =
@@ -149,7 +169,17 @@ int Run(const RunCliOptions& o, const GlobalOptions& global, const std::vector<s
   std::cerr << "solobench run: " << jobs.size() << " episodes on " << ro.threads << " threads -> "
             << db.string() << "\n";
   std::signal(SIGINT, OnSigint);
-  const run::RunSummary summary = run::RunJobs(jobs, resources, store, run_id, ro);
+  run::RunSummary summary;
+  try {
+    summary = run::RunJobs(jobs, resources, store, run_id, ro);
+  } catch (...) {
+    // the stored rows stay; the run says it failed, so --resume and reports know
+    try {
+      store.EndRun(run_id, "failed");
+    } catch (const std::exception&) {  // the store itself may be what failed
+    }
+    throw;
+  }
   std::signal(SIGINT, SIG_DFL);
   store.EndRun(run_id, summary.interrupted ? "interrupted" : "complete");
   if (summary.skipped) std::cerr << summary.skipped << " episodes were already stored\n";
@@ -172,7 +202,8 @@ int Run(const RunCliOptions& o, const GlobalOptions& global, const std::vector<s
   std::cerr << "wrote";
   for (const auto& p : written) std::cerr << " " << p.filename().string();
   std::cerr << " in " << dir.string() << "\n";
-  return summary.interrupted ? 130 : 0;
+  if (summary.interrupted) return kExitInterrupted;
+  return ReportErrorEpisodes(records, dir);
 }
 
 }  // namespace

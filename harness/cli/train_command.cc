@@ -4,9 +4,11 @@
 #include <csignal>
 #include <fstream>
 #include <iostream>
+#include <sstream>
 
 #include "harness/cli/cli.h"
 #include "harness/core/json_reader.h"
+#include "harness/core/output_file.h"
 #include "harness/sim/robot_model.h"
 #include "harness/train/evaluation.h"
 #include "harness/train/trainer.h"
@@ -93,9 +95,15 @@ int Train(const TrainCliOptions& o, const GlobalOptions& global, const std::stri
   std::signal(SIGINT, old);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   {
-    std::ofstream f(out / "command.txt", o.resume ? std::ios::app : std::ios::trunc);
-    f << "command: " << cmdline << "\nseed: " << c.seed << "\niterations: " << res.iteration
-      << "\nwall_s: " << wall << (o.resume ? " (this resumed part)" : "") << "\n";
+    // a resumed run adds its lines to the earlier ones, and the file is still replaced whole
+    std::string error;
+    const std::string before =
+        o.resume ? core::ReadText((out / "command.txt").string(), &error) : "";
+    std::ostringstream f;
+    f << before << "command: " << cmdline << "\nseed: " << c.seed
+      << "\niterations: " << res.iteration << "\nwall_s: " << wall
+      << (o.resume ? " (this resumed part)" : "") << "\n";
+    core::WriteFileAtomically(out / "command.txt", f.str());
   }
   std::cout << "done: " << res.iteration << " iterations, best eval reward " << res.best_eval
             << ", wall " << wall << " s; policy " << (out / "policy.json").string() << "\n";

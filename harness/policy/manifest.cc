@@ -195,7 +195,8 @@ PolicyManifest ParsePolicyManifest(const std::string& text, const fs::path& file
 PolicyManifest LoadPolicyManifest(const fs::path& file) {
   std::string error;
   const std::string text = core::ReadText(file.string(), &error);
-  if (!error.empty()) throw std::runtime_error(file.string() + ": expected a readable file, got " + error);
+  if (!error.empty())
+    throw std::runtime_error(file.string() + ": expected a readable file, got " + error);
   return ParsePolicyManifest(text, file);
 }
 

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "harness/core/json_reader.h"
+#include "harness/core/output_file.h"
 #include "harness/policy/tg_fields.h"
 #include "harness/policy/tg_policy.h"
 
@@ -213,13 +214,7 @@ TgPolicyParams TgParamsFromJson(const nlohmann::ordered_json& j) {
 }
 
 void SaveTgPolicy(const TgPolicyParams& p, const std::filesystem::path& file) {
-  const auto tmp = file.string() + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    if (!out) throw std::runtime_error(tmp + ": cannot write");
-    out << TgParamsToJson(p).dump(1) << "\n";
-  }
-  std::filesystem::rename(tmp, file);
+  core::WriteFileAtomically(file, TgParamsToJson(p).dump(1) + "\n");
 }
 
 TgPolicyParams LoadTgPolicy(const std::filesystem::path& file) {

@@ -7,6 +7,7 @@
 #include <mutex>
 #include <thread>
 
+#include "harness/core/output_file.h"
 #include "harness/policy/backends.h"
 #include "reports/trajectory_csv.h"
 
@@ -14,16 +15,14 @@ namespace solobench::run {
 
 namespace {
 
-// Written beside and renamed into place, so a killed run never leaves half a file.
+// Written beside and renamed into place, so a killed run never leaves half a file; throws
+// core::WriteError.
 void WriteTrajectory(const metrics::Trajectory& traj, const std::filesystem::path& dir,
                      const std::string& hash) {
-  std::filesystem::create_directories(dir);
-  const auto tmp = dir / (hash + ".csv.part");
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    reports::WriteTrajectoryCsv(traj, out);
-  }
-  std::filesystem::rename(tmp, dir / (hash + ".csv"));
+  core::CreateDirectories(dir);
+  core::OutputFile file(dir / (hash + ".csv"));
+  reports::WriteTrajectoryCsv(traj, file.stream());
+  file.Commit();
 }
 
 // Finished records on their way from the workers to the one thread that stores them.
@@ -35,6 +34,16 @@ class FinishedQueue {
     std::lock_guard<std::mutex> lock(mutex_);
     finished_.emplace_back(std::move(record), job_index);
     ready_.notify_one();
+  }
+
+  // The first failure of a worker (a write); RunJobs rethrows it once every worker stopped.
+  void Fail(std::exception_ptr error) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!error_) error_ = std::move(error);
+  }
+  std::exception_ptr error() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return error_;
   }
 
   void WorkerDone() {
@@ -61,6 +70,7 @@ class FinishedQueue {
   std::condition_variable ready_;
   std::deque<std::pair<metrics::EpisodeRecord, size_t>> finished_;
   int running_;
+  std::exception_ptr error_;
 };
 
 }  // namespace
@@ -165,8 +175,15 @@ RunSummary RunJobs(const std::vector<EpisodeJob>& jobs, const RunResources& reso
         metrics::EpisodeRecord rec =
             RunJob(*todo[i], resources, &stop, &dropped, keep ? &traj : nullptr);
         if (dropped) break;  // cut short by Ctrl-C: incomplete, not stored
-        if (keep && !traj.samples.empty())
-          WriteTrajectory(traj, options.trajectory_dir, rec.job_hash);
+        if (keep && !traj.samples.empty()) {
+          // a worker never throws: a failed write stops the run, and RunJobs reports it
+          try {
+            WriteTrajectory(traj, options.trajectory_dir, rec.job_hash);
+          } catch (const std::exception&) {
+            queue.Fail(std::current_exception());
+            stop = true;
+          }
+        }
         queue.Push(std::move(rec), todo[i]->index);
       }
       queue.WorkerDone();
@@ -201,6 +218,7 @@ RunSummary RunJobs(const std::vector<EpisodeJob>& jobs, const RunResources& reso
   summary.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (progress) progress->Finish(summary.finished, summary.not_survived, summary.interrupted);
   if (store_error) std::rethrow_exception(store_error);
+  if (const std::exception_ptr worker_error = queue.error()) std::rethrow_exception(worker_error);
   return summary;
 }
 

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "harness/core/output_file.h"
 #include "metrics/metric.h"
 #include "reports/csv_reporter.h"
 #include "reports/html_report.h"
@@ -81,12 +82,6 @@ bool WritePaperTables(const std::vector<metrics::EpisodeRecord>& records,
   return true;
 }
 
-std::ofstream Open(const std::filesystem::path& p) {
-  std::ofstream out(p, std::ios::binary);
-  if (!out) throw std::runtime_error(p.string() + ": cannot write");
-  return out;
-}
-
 // html/index.html with its plots, renders and learning curves; returns the page's path.
 std::filesystem::path WriteHtml(const std::vector<metrics::EpisodeRecord>& records,
                                 const reports::RunContext& context, const OutputRequest& request);
@@ -152,7 +147,7 @@ std::vector<std::filesystem::path> WriteOutputs(const std::vector<metrics::Episo
                                                 const reports::RunContext& context,
                                                 const OutputRequest& request,
                                                 std::ostream& console) {
-  std::filesystem::create_directories(request.dir);
+  core::CreateDirectories(request.dir);
   std::vector<std::string> group_by = request.group_by;
   if (group_by.empty()) group_by = {"scenario", "robot", "variant", "gait", "condition_label"};
   reports::AggregateOptions table;
@@ -169,13 +164,13 @@ std::vector<std::filesystem::path> WriteOutputs(const std::vector<metrics::Episo
   };
   // one file through one reporter: Begin, the body's tables, End
   auto emit = [&](const char* name, auto make, auto body) {
-    const auto p = request.dir / name;
-    std::ofstream out = Open(p);
-    auto reporter = make(out);
+    core::OutputFile file(request.dir / name);
+    auto reporter = make(file.stream());
     reporter.Begin(context);
     body(reporter);
     reporter.End();
-    written.push_back(p);
+    file.Commit();
+    written.push_back(file.path());
   };
   if (want("md"))
     emit(
@@ -208,7 +203,7 @@ std::vector<std::filesystem::path> WriteOutputs(const std::vector<metrics::Episo
     std::ostringstream paper;
     if (WritePaperTables(records, context, paper)) {
       const auto p = request.dir / "paper_tables.tex";
-      Open(p) << paper.str();
+      core::WriteFileAtomically(p, paper.str());
       written.push_back(p);
     }
   }
@@ -216,10 +211,10 @@ std::vector<std::filesystem::path> WriteOutputs(const std::vector<metrics::Episo
       "episodes.csv", [](std::ostream& o) { return reports::CsvReporter(o, {false}); },
       [&](reports::Reporter& r) { r.AddRecords(records); });
   {
-    const auto p = request.dir / "episodes.jsonl";
-    std::ofstream out = Open(p);
-    for (const auto& r : records) out << reports::ToJson(r).dump() << "\n";
-    written.push_back(p);
+    core::OutputFile file(request.dir / "episodes.jsonl");
+    for (const auto& r : records) file.stream() << reports::ToJson(r).dump() << "\n";
+    file.Commit();
+    written.push_back(file.path());
   }
   PrintSummary(records, context, group_by, console);
   return written;

@@ -1,5 +1,6 @@
 #include "harness/train/checkpoint.h"
 #include "harness/core/json_reader.h"
+#include "harness/core/output_file.h"
 
 #include <fstream>
 #include <iomanip>
@@ -40,16 +41,6 @@ CurveRow CurveRowFromJson(const Json& j) {
   return r;
 }
 
-void WriteFileAtomic(const std::filesystem::path& file, const std::string& text) {
-  const auto tmp = file.string() + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    if (!out) throw std::runtime_error(tmp + ": cannot write");
-    out << text;
-  }
-  std::filesystem::rename(tmp, file);
-}
-
 void WriteCurve(const std::vector<CurveRow>& curve, const std::filesystem::path& file) {
   std::ostringstream o;
   o << std::setprecision(10);
@@ -65,7 +56,7 @@ void WriteCurve(const std::vector<CurveRow>& curve, const std::filesystem::path&
     opt(r.eval_survival);
     o << "," << r.rollouts << "," << r.wall_s << "," << r.rollouts_per_s << "\n";
   }
-  WriteFileAtomic(file, o.str());
+  core::WriteFileAtomically(file, o.str());
 }
 
 // The fields that decide the result (everything but run length, threads and checkpointing).

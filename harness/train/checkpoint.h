@@ -28,8 +28,6 @@ Eigen::VectorXd JsonVec(const nlohmann::ordered_json& j);
 nlohmann::ordered_json CurveRowJson(const CurveRow& r);
 CurveRow CurveRowFromJson(const nlohmann::ordered_json& j);
 
-// Writes `text` to file.tmp and renames it to `file`; throws naming the file it cannot write.
-void WriteFileAtomic(const std::filesystem::path& file, const std::string& text);
 // learning_curve.csv: a header and one line per row, empty cells for missing evaluations.
 void WriteCurve(const std::vector<CurveRow>& curve, const std::filesystem::path& file);
 

@@ -1,5 +1,6 @@
 #include "harness/train/trainer.h"
 #include "harness/core/json_reader.h"
+#include "harness/core/output_file.h"
 
 #include <chrono>
 #include <cmath>
@@ -127,7 +128,7 @@ class Trainer {
       res_.theta = parent_.theta;
       res_.stat = parent_.stat;
     }
-    WriteFileAtomic(out_dir_ / "config.json", TrainConfigToJson(c_).dump(2) + "\n");
+    core::WriteFileAtomically(out_dir_ / "config.json", TrainConfigToJson(c_).dump(2) + "\n");
     t_start_ = std::chrono::steady_clock::now();
     first_iteration_ = res_.iteration;
     rollouts_total_ = res_.curve.empty() ? 0 : res_.curve.back().rollouts;
@@ -185,7 +186,7 @@ class Trainer {
     Json rows = Json::array();
     for (const auto& r : res_.curve) rows.push_back(CurveRowJson(r));
     ck["curve"] = rows;
-    WriteFileAtomic(ckpt_file_, ck.dump() + "\n");
+    core::WriteFileAtomically(ckpt_file_, ck.dump() + "\n");
     WriteCurve(res_.curve, out_dir_ / "learning_curve.csv");
     policy::SaveTgPolicy(PolicyToSave(), out_dir_ / "policy.json");
   }
