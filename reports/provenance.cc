@@ -44,8 +44,11 @@ std::string Capture(const std::string& command, bool& ok) {
   return out;
 }
 
+// --no-optional-locks: `git status` would otherwise refresh the index and take
+// .git/index.lock in the user's tree, racing their own git commands; provenance only reads.
 std::string Git(const std::string& source_dir, const std::string& args, bool& ok) {
-  return Capture("git -C " + ShellQuote(source_dir) + " " + args + " 2>/dev/null", ok);
+  return Capture(
+      "git --no-optional-locks -C " + ShellQuote(source_dir) + " " + args + " 2>/dev/null", ok);
 }
 
 }  // namespace

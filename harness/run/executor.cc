@@ -2,9 +2,11 @@
 
 #include <chrono>
 #include <condition_variable>
+#include <cstdlib>
 #include <deque>
 #include <fstream>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 #include "harness/core/output_file.h"
@@ -119,15 +121,32 @@ JobResources ResourcesFor(const EpisodeJob& job, const RunResources& resources) 
   return {m->second, p->second};
 }
 
+namespace {
+
+// SOLOBENCH_FAULT_EPISODE=N makes the job with index N throw at its episode boundary: a fault
+// injected so that tests can check how a run with a broken episode ends (docs/testing.md).
+std::optional<size_t> InjectedFaultJob() {
+  const char* v = std::getenv("SOLOBENCH_FAULT_EPISODE");
+  if (v == nullptr || *v == '\0') return std::nullopt;
+  char* end = nullptr;
+  const unsigned long long index = std::strtoull(v, &end, 10);
+  if (*end != '\0') return std::nullopt;
+  return static_cast<size_t>(index);
+}
+
+}  // namespace
+
 metrics::EpisodeRecord RunJob(const EpisodeJob& job, const RunResources& resources,
                               const std::atomic<bool>* cancel, bool* cancelled,
                               metrics::Trajectory* trajectory) {
+  static const std::optional<size_t> fault = InjectedFaultJob();
   metrics::EpisodeRecord rec;
   static_cast<metrics::EpisodeKey&>(rec) = job;
   *cancelled = false;
   const auto t0 = std::chrono::steady_clock::now();
   // the episode boundary: anything thrown inside becomes an `error` row, never a dead run
   try {
+    if (fault && *fault == job.index) throw std::runtime_error("injected fault");
     const JobResources r = ResourcesFor(job, resources);
     const episode::EpisodeOutcome out =
         episode::RunEpisode(*r.model, *r.policy, job.spec, job.seed, {.cancel = cancel});

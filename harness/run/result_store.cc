@@ -3,10 +3,12 @@
 #include <sqlite3.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 
+#include "harness/core/output_file.h"
 #include "metrics/metric.h"
 #include "metrics/row_schema.h"
 
@@ -62,6 +64,22 @@ class Statement {
  private:
   sqlite3_stmt* stmt_ = nullptr;
 };
+
+// `path` for an SQLite URI: every byte but unreserved ones and '/' percent-encoded.
+std::string UriPath(const std::filesystem::path& path) {
+  std::string out;
+  for (unsigned char c : std::filesystem::absolute(path).string()) {
+    if (std::isalnum(c) || c == '/' || c == '-' || c == '_' || c == '.' || c == '~') {
+      out += static_cast<char>(c);
+    } else {
+      static const char* hex = "0123456789ABCDEF";
+      out += '%';
+      out += hex[c >> 4];
+      out += hex[c & 15];
+    }
+  }
+  return out;
+}
 
 std::string Text(sqlite3_stmt* s, int col) {
   const auto* t = sqlite3_column_text(s, col);
@@ -119,15 +137,43 @@ struct Reader {
 }  // namespace
 
 ResultStore::ResultStore(const std::filesystem::path& path, Mode mode) : path_(path) {
+  std::error_code ec;
+  const bool existed = std::filesystem::exists(path, ec);
+  // SQLite would take an empty file as a new database and start over in it
+  if (existed && std::filesystem::is_regular_file(path, ec) &&
+      std::filesystem::file_size(path, ec) == 0)
+    throw std::runtime_error(path.string() +
+                             ": expected a solobench results store, got an empty file (remove "
+                             "it to start a new run)");
   const int flags =
       mode == Mode::kReadOnly ? SQLITE_OPEN_READONLY : SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE;
   if (sqlite3_open_v2(path.c_str(), &db_, flags, nullptr) != SQLITE_OK) {
     const std::string msg = db_ ? sqlite3_errmsg(db_) : "out of memory";
     sqlite3_close(db_);
     db_ = nullptr;
+    if (!existed && mode == Mode::kReadWrite)  // a folder that cannot take a new file
+      throw core::WriteError(path.string() + ": cannot write (" + msg + ")");
     throw std::runtime_error(path.string() + ": cannot open result store: " + msg);
   }
   sqlite3_busy_timeout(db_, 10000);
+  if (mode == Mode::kReadOnly && !CanRead()) {
+    // A reader of a WAL file makes its shared-memory file beside it, which a full disk or a
+    // read-only folder refuses: read the file as it stands instead (no writer can be at work
+    // where no file can be made).
+    sqlite3_close(db_);
+    db_ = nullptr;
+    sqlite3_open_v2(("file:" + UriPath(path) + "?immutable=1").c_str(), &db_,
+                    SQLITE_OPEN_READONLY | SQLITE_OPEN_URI, nullptr);
+  }
+  if (existed) {
+    try {
+      CheckIsStore();
+    } catch (...) {
+      sqlite3_close(db_);
+      db_ = nullptr;
+      throw;
+    }
+  }
   if (mode == Mode::kReadWrite) {
     Exec("PRAGMA journal_mode=WAL");
     Exec("PRAGMA synchronous=NORMAL");
@@ -155,6 +201,41 @@ ResultStore::ResultStore(const std::filesystem::path& path, Mode mode) : path_(p
   const std::set<std::string> have = Columns();
   for (const auto& m : metrics::MetricCatalog())
     if (have.count(m.name)) metric_columns_.push_back(m.name);
+}
+
+bool ResultStore::CanRead() const {
+  const int rc = sqlite3_exec(db_, "SELECT count(*) FROM sqlite_master", nullptr, nullptr, nullptr);
+  const int primary = rc & 0xff;
+  return !(primary == SQLITE_IOERR || primary == SQLITE_CANTOPEN || primary == SQLITE_READONLY);
+}
+
+void ResultStore::CheckIsStore() const {
+  const std::string head = path_.string() + ": expected a solobench results store, got ";
+  sqlite3_stmt* raw = nullptr;
+  if (sqlite3_prepare_v2(db_, "SELECT name FROM sqlite_master WHERE type = 'table' ORDER BY name",
+                         -1, &raw, nullptr) != SQLITE_OK) {
+    const std::string msg = sqlite3_errmsg(db_);  // "file is not a database"
+    sqlite3_finalize(raw);
+    throw std::runtime_error(head + "a file SQLite cannot read (" + msg + ")");
+  }
+  std::set<std::string> tables;
+  int rc;
+  while ((rc = sqlite3_step(raw)) == SQLITE_ROW) tables.insert(Text(raw, 0));
+  const std::string msg = sqlite3_errmsg(db_);
+  sqlite3_finalize(raw);
+  if (rc != SQLITE_DONE) throw std::runtime_error(head + "a file SQLite cannot read (" + msg + ")");
+  // no tables: a database another process of this run is creating (its schema is set up in one
+  // transaction), or an empty one; either is safe to set up here
+  if (tables.empty()) return;
+  std::string listed;
+  for (const auto& t : tables) listed += (listed.empty() ? "" : ", ") + t;
+  for (const char* needed : {"meta", "runs", "episodes"}) {
+    if (!tables.count(needed))
+      throw std::runtime_error(head + "an SQLite file of another kind (tables: " + listed + ")");
+  }
+  Statement version(db_, "SELECT value FROM meta WHERE key = 'schema_version'", path_);
+  if (sqlite3_step(version.get()) != SQLITE_ROW || Text(version.get(), 0) != "1")
+    throw std::runtime_error(head + "a store of another version (meta.schema_version is not 1)");
 }
 
 std::set<std::string> ResultStore::Columns() const {

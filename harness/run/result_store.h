@@ -45,6 +45,11 @@ class ResultStore {
 
  private:
   void Exec(const std::string& sql) const;
+  // Throws unless the open file is one this class made: an empty, foreign or corrupt file given
+  // to --resume or report is refused, never written into or started over.
+  void CheckIsStore() const;
+  // False when SQLite cannot read the open file for want of a file beside it (WAL's -shm).
+  bool CanRead() const;
   std::set<std::string> Columns() const;  // of the episodes table
   std::filesystem::path path_;
   sqlite3* db_ = nullptr;
