@@ -13,27 +13,13 @@
 
 #include <nlohmann/json.hpp>
 
+#include "tests/e2e/solobench_process.h"
 #include "tests/temp_dir.h"
 
 namespace {
 
-struct Result {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr together
-};
-
-Result RunSolobench(const std::string& args) {
-  const std::string cmd = std::string(SOLOBENCH_BINARY) + " " + args + " 2>&1";
-  Result r;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf;
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.output.append(buf.data(), n);
-  const int status = pclose(p);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using Result = solobench::testing::CliResult;
+using solobench::testing::RunSolobench;
 
 // The digest column of a `stand --digest` table, one per row.
 std::vector<std::string> Digests(const std::string& table) {

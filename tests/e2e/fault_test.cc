@@ -15,6 +15,7 @@
 #include <sstream>
 #include <string>
 
+#include "tests/e2e/solobench_process.h"
 #include "tests/temp_dir.h"
 
 // A named namespace: the e2e files share one unity batch, and their helpers share names.
@@ -25,24 +26,10 @@ namespace fs = std::filesystem;
 
 const std::string kScenario = std::string(SOLOBENCH_SOURCE_DIR) + "/tests/e2e/data/small_run.json";
 
-struct Result {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr together
-};
+using Result = testing::CliResult;
 
-// `prefix` runs before the binary in the same shell: "ulimit -f 8;", "VAR=1".
 Result Solobench(const std::string& args, const std::string& prefix = "") {
-  const std::string cmd =
-      "bash -c '" + prefix + " exec " + SOLOBENCH_BINARY + " " + args + "' 2>&1";
-  Result r;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf;
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.output.append(buf.data(), n);
-  const int status = pclose(p);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+  return testing::RunSolobench(args, prefix);
 }
 
 std::string Read(const fs::path& p) {
@@ -130,7 +117,7 @@ TEST(FaultE2E, AWriteLimitKeepsEveryGoodReportAndExitsThree) {
   const fs::path copy = Fresh("limited");
   fs::copy(SmallRun(), copy, fs::copy_options::recursive);
   // files may not grow past 4 KB: write() fails as on a full disk (SIGXFSZ ignored)
-  ExpectFullDiskKeepsReports(copy, "ulimit -f 4; trap \"\" XFSZ;", "File too large");
+  ExpectFullDiskKeepsReports(copy, "ulimit -f 4; trap '' XFSZ;", "File too large");
 }
 
 TEST(FaultE2E, AFullTmpfsKeepsEveryGoodReportAndExitsThree) {
