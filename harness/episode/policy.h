@@ -7,6 +7,7 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -38,6 +39,9 @@ class Policy {
   virtual ~Policy() = default;
   virtual std::string name() const = 0;
   virtual std::unique_ptr<PolicyState> NewEpisode() const = 0;
+  // The control rate the policy was made for (Hz), when its files say: a scenario at another
+  // rate is refused before any episode, since the policy's dynamics assume its own.
+  virtual std::optional<double> control_hz() const { return std::nullopt; }
   // Fills `out` (one per joint, joint order). Must not keep references to its arguments.
   virtual void Act(PolicyState& state, const sim::RobotState& observed,
                    const CommandSample& command, std::vector<sim::JointCommand>* out) const = 0;

@@ -51,8 +51,8 @@ class OnnxPolicy : public episode::Policy {
   const PolicyManifest& manifest() const { return files_.manifest; }
   const OnnxModel& model() const { return *files_.model; }
   const ObservationBuilder& observation() const { return builder_; }
-  // The rate the policy was trained at; the episode's control rate should equal it.
-  double control_hz() const { return files_.manifest.control_hz; }
+  // The rate the policy was trained at (the manifest's control_hz).
+  std::optional<double> control_hz() const override { return files_.manifest.control_hz; }
   double kp_Nm_per_rad() const { return kp_; }
   double kd_Nm_s_per_rad() const { return kd_; }
 

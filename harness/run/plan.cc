@@ -89,16 +89,29 @@ class ScenarioPlanner {
     }
     const std::pair<std::string, std::string> key = {robot, PolicyIdentity(policy)};
     auto& loaded = plan_.resources.policies[key];
-    if (loaded) return;
-    try {
-      loaded = episode::MakePolicy(policy, *plan_.resources.models.at(robot));
-    } catch (const std::exception& e) {
-      plan_.resources.policies.erase(key);
-      // a backend's message may hold several lines (a manifest lists every problem)
-      std::istringstream what(e.what());
-      for (std::string line; std::getline(what, line);)
-        Line(at, "a policy that loads for " + robot + " " + gait, line);
+    if (!loaded) {
+      try {
+        loaded = episode::MakePolicy(policy, *plan_.resources.models.at(robot));
+      } catch (const std::exception& e) {
+        plan_.resources.policies.erase(key);
+        // a backend's message may hold several lines (a manifest lists every problem)
+        std::istringstream what(e.what());
+        for (std::string line; std::getline(what, line);)
+          Line(at, "a policy that loads for " + robot + " " + gait, line);
+        return;
+      }
     }
+    CheckRate(*loaded, c.spec.control_hz, at);  // each scenario's rate, a shared policy too
+  }
+
+  // A policy made for another control rate would run, at the wrong rate, without a word.
+  void CheckRate(const episode::Policy& policy, int scenario_hz, const std::string& at) {
+    const std::optional<double> hz = policy.control_hz();
+    if (!hz || *hz == scenario_hz) return;
+    std::ostringstream rates;
+    rates << "the scenario's control_hz " << scenario_hz << ", a policy made for " << *hz
+          << " Hz (its manifest's control_hz)";
+    Line(at, "a policy made for the scenario's control rate", rates.str());
   }
 
   const std::string file_;

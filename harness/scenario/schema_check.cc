@@ -266,6 +266,9 @@ void ScenarioSchema::Translate(const std::string& description, const Names& toke
              StartsWith(description, "Array should contain no") ||
              StartsWith(description, "String should be no")) {
     issues->push_back({ptr, Expected(node), got});
+  } else if (StartsWith(description, "Value should be a multiple of")) {
+    const Json step = node.value("multipleOf", Json());
+    issues->push_back({ptr, step == 2 ? "an even integer" : "a multiple of " + step.dump(), got});
   } else {
     // a constraint the schema may use one day: still an error, in valijson's words
     issues->push_back({ptr, "a value the schema allows (" + description + ")", got});

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <map>
 
 #include "harness/core/rng.h"
 #include "harness/scenario/scenario_checks.h"
@@ -94,6 +95,7 @@ class SweepChecker {
         if (paths.empty() || !axis.contains("values") || !axis["values"].is_array()) continue;
         for (size_t k = 0; k < axis["values"].size(); ++k)
           Value(paths, axis["values"][k], at + "/values/" + std::to_string(k));
+        Distinct(axis["values"], at + "/values");
       }
     }
     const auto random = sweep.find("random");
@@ -104,6 +106,7 @@ class SweepChecker {
       const Json& p = params[i];
       if (!p.is_object() || !p.contains("path") || p.contains("uniform") == p.contains("choice"))
         continue;
+      if (p.contains("choice") && p["choice"].is_array()) Distinct(p["choice"], at + "/choice");
       const char* key = p.contains("uniform") ? "uniform" : "choice";
       const Names paths = Paths(p["path"], at + "/path", p.contains("uniform"));
       if (paths.empty() || !p[key].is_array()) continue;
@@ -113,6 +116,27 @@ class SweepChecker {
   }
 
  private:
+  // Two equal values of one axis would make two conditions with one job hash: the run would
+  // die on the store's unique key midway. 1 and 1.0 are one value (the JSON they canonicalise
+  // to is the same).
+  void Distinct(const Json& values, const std::string& at) {
+    std::map<std::string, size_t> first;
+    for (size_t k = 0; k < values.size(); ++k) {
+      const auto [it, fresh] = first.emplace(Canonical(values[k]), k);
+      if (!fresh) {
+        issues_->push_back(
+            {at + "/" + std::to_string(k),
+             "a value not already in the list (it is /" + std::to_string(it->second) + ")",
+             values[k].dump()});
+      }
+    }
+  }
+
+  static std::string Canonical(const Json& v) {
+    if (v.is_number()) return Json(v.get<double>()).dump();
+    return nlohmann::json(v).dump();  // sorted keys: {"a":1,"b":2} equals {"b":2,"a":1}
+  }
+
   // The normalized paths, or none when one of them is bad.
   Names Paths(const Json& path, const std::string& at, bool number_only) {
     const Json list = path.is_array() ? path : Json::array({path});

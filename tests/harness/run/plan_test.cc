@@ -108,6 +108,21 @@ TEST_F(PlanTest, APolicyItsBackendCannotReadIsRefusedBeforeAnyEpisode) {
   EXPECT_NE(plan_.problems[1].find("nosuch"), std::string::npos) << plan_.problems[1];
 }
 
+TEST_F(PlanTest, APolicyMadeForAnotherControlRateIsRefusedNamingBothRates) {
+  const std::string fixture =
+      std::string(SOLOBENCH_SOURCE_DIR) + "/tests/harness/policy/fixtures/policy.json";
+  std::string text = PolicyScenario("onnx", fixture);
+  const std::string at50 = Write("at50.json", text);
+  text.insert(text.size() - 1, R"(, "control_hz": 100)");
+  const std::string at100 = Write("at100.json", text);
+  EXPECT_EQ(Validate({at50, at100}), 2);
+  ASSERT_EQ(plan_.problems.size(), 1u) << out_;
+  EXPECT_EQ(plan_.problems[0], at100 +
+                                   ": /policy: expected a policy made for the scenario's control "
+                                   "rate, got the scenario's control_hz 100, a policy made for 50 "
+                                   "Hz (its manifest's control_hz)");
+}
+
 TEST_F(PlanTest, ModelsAndPoliciesAreLoadedOncePerRobotAndPolicy) {
   // the shipped pushes scenario: two robots, one gait, a sweep of push levels
   const std::string pushes = std::string(SOLOBENCH_SOURCE_DIR) + "/scenarios/paper/pushes.json";

@@ -86,7 +86,7 @@ TEST_F(LoadTest, WrongType) {
       Lines{"s.json: /duration_s: expected number in (0, 3600], got \"15\""});
   EXPECT_EQ(
       Errors("s.json", R"({"name": "t", "robots": [{"robot": "solo8"}], "physics_hz": 1000.0})"),
-      Lines{"s.json: /physics_hz: expected integer in [1, 100000], got 1000.0"});
+      Lines{"s.json: /physics_hz: expected integer in [200, 100000], got 1000.0"});
 }
 
 TEST_F(LoadTest, OutOfRange) {

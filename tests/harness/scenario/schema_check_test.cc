@@ -141,7 +141,7 @@ TEST(SchemaTest, NodeAtFollowsRefsAndAllOf) {
 
 TEST(SchemaTest, ExpectedTexts) {
   EXPECT_EQ(ScenarioSchema::Expected(Node({"duration_s"})), "number in (0, 3600]");
-  EXPECT_EQ(ScenarioSchema::Expected(Node({"seed"})), "integer >= 0");
+  EXPECT_EQ(ScenarioSchema::Expected(Node({"seed"})), "integer in [0, 9007199254740991]");
   EXPECT_EQ(ScenarioSchema::Expected(Node({"terrain", "steps", "quantize"})), "boolean");
   EXPECT_EQ(ScenarioSchema::Expected(Node({"commands", "kind"})),
             "one of \"constant\", \"schedule\", \"waypoints\"");
