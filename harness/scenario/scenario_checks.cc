@@ -1,8 +1,11 @@
 #include "harness/scenario/scenario_checks.h"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <mutex>
+#include <optional>
+#include <sstream>
 #include <stdexcept>
 
 #include "harness/core/json_reader.h"
@@ -74,6 +77,9 @@ class Checker {
     Rates();
     Commands();
     Bounds(doc_, "");
+    Names tokens;
+    Ranges(doc_, tokens);
+    TerrainGrid();
     Policies();
     RandomParams();
     SummaryMetrics();
@@ -223,6 +229,82 @@ class Checker {
     } else if (v.is_array()) {
       for (size_t i = 0; i < v.size(); ++i) Bounds(v[i], Index(ptr, i));
     }
+  }
+
+  // Distributions whose schema node gives an "x-range" [lo, hi]: every value the distribution
+  // can draw must lie in it (a number, a constant, both ends of a uniform, ±symmetric), so that
+  // no setting the simulation cannot represent reaches an episode.
+  void Ranges(const Json& v, Names& tokens) {
+    if (!tokens.empty()) {
+      const std::optional<Json> node = ScenarioSchema::Get().NodeAt(tokens);
+      if (!node) return;  // an unknown key, which the schema reports
+      if (const auto range = node->find("x-range"); range != node->end()) {
+        CheckRange(v, PointerOf(tokens), *range);
+        return;
+      }
+    }
+    if (v.is_object()) {
+      for (const auto& [key, child] : v.items()) {
+        if (key == "params" || key == "sweep") continue;  // free-form, or checked where it lands
+        tokens.push_back(key);
+        Ranges(child, tokens);
+        tokens.pop_back();
+      }
+    } else if (v.is_array()) {
+      for (size_t i = 0; i < v.size(); ++i) {
+        tokens.push_back(std::to_string(i));
+        Ranges(v[i], tokens);
+        tokens.pop_back();
+      }
+    }
+  }
+
+  void CheckRange(const Json& v, const std::string& ptr, const Json& range) {
+    if (Bad(ptr) || !range.is_array() || range.size() != 2) return;
+    double lo = 0, hi = 0;
+    if (v.is_number()) {
+      lo = hi = v.get<double>();
+    } else if (const Json* c = Member(&v, "constant"); c != nullptr && c->is_number()) {
+      lo = hi = c->get<double>();
+    } else if (const Json* u = Member(&v, "uniform"); u != nullptr && u->is_array() &&
+                                                      u->size() == 2 && (*u)[0].is_number() &&
+                                                      (*u)[1].is_number()) {
+      lo = (*u)[0].get<double>();
+      hi = (*u)[1].get<double>();
+    } else if (const Json* m = Member(&v, "symmetric"); m != nullptr && m->is_number()) {
+      hi = std::abs(m->get<double>());
+      lo = -hi;
+    } else {
+      return;  // a malformed distribution: the schema's to report
+    }
+    const double min = range[0].get<double>(), max = range[1].get<double>();
+    if (lo >= min && hi <= max) return;  // NaN fails both
+    std::ostringstream within;
+    within << "values in [" << min << ", " << max << "] (what the simulation supports here)";
+    Add(ptr, within.str(), v.dump());
+  }
+
+  // Height samples are a grid of (size / horizontal_scale)^2 cells (plus the border): a
+  // kilometre at a micrometre would not fit in memory, so the grid's size is bounded.
+  void TerrainGrid() {
+    const Json* terrain = Member(&doc_, "terrain");
+    const Json* kind = Member(terrain, "kind");
+    if (kind == nullptr || !kind->is_string() || *kind == "flat") return;
+    const auto number = [&](const char* key, double fallback) {
+      const Json* x = Member(terrain, key);
+      return x != nullptr && x->is_number() ? x->get<double>() : fallback;
+    };
+    const double size = number("size_m", 8.0), border = number("border_m", 12.0);
+    const double scale = number("horizontal_scale_m", 0.1);
+    if (Bad("/terrain") || !(scale > 0)) return;
+    const double side = (size + 2 * border) / scale;
+    constexpr double kMaxSide = 8192;  // 67 M samples, 0.5 GB of doubles
+    if (side <= kMaxSide) return;
+    std::ostringstream got;
+    got << number("horizontal_scale_m", 0.1) << " (" << side << " samples along a side of "
+        << size + 2 * border << " m with the border)";
+    Add("/terrain/horizontal_scale_m",
+        "a spacing giving at most 8192 samples along the terrain's side", got.str());
   }
 
   void Policies() {

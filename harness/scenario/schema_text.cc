@@ -77,8 +77,11 @@ std::string Sizes(const Json& j, const char* min_key, const char* max_key,
   return "";
 }
 
-// "[-1, 1]", "(0, 3600]", ">= 0", "> 0", "<= 10".
+// "[-1, 1]", "(0, 3600]", ">= 0", "> 0", "<= 10"; "draws in [-1, 10]" for a distribution.
 std::string Bounds(const Json& j) {
+  if (const auto range = j.find("x-range");
+      range != j.end() && range->is_array() && range->size() == 2)  // a distribution's draws
+    return "draws in [" + (*range)[0].dump() + ", " + (*range)[1].dump() + "]";
   const bool lo = j.contains("minimum"), xlo = j.contains("exclusiveMinimum");
   const bool hi = j.contains("maximum"), xhi = j.contains("exclusiveMaximum");
   if ((lo || xlo) && (hi || xhi)) {
