@@ -4,12 +4,17 @@
 
 #include <urdf_parser/urdf_parser.h>
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <limits>
 #include <mutex>
+#include <regex>
 #include <sstream>
 #include <stdexcept>
+
+#include "harness/core/json_reader.h"
 
 namespace solobench::sim {
 namespace {
@@ -24,11 +29,33 @@ class CollectingHandler : public console_bridge::OutputHandler {
   std::vector<std::string> lines;
 };
 
+// urdfdom reads "nan", "inf" and "1e999" as 0 or infinity without a word, so numbers are
+// checked in the text first: every token of a numeric attribute must be a finite number.
+void CheckNumbers(const std::string& text, const std::filesystem::path& path) {
+  static const std::regex attribute(
+      R"re(\b(value|ixx|ixy|ixz|iyy|iyz|izz|xyz|rpy|lower|upper|effort|velocity|damping|)re"
+      R"re(friction|radius|length|size|scale)\s*=\s*(?:"([^"]*)"|'([^']*)'))re");
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), attribute);
+       it != std::sregex_iterator(); ++it) {
+    const std::string value = (*it)[2].matched ? (*it)[2].str() : (*it)[3].str();
+    std::istringstream tokens(value);
+    for (std::string token; tokens >> token;) {
+      char* end = nullptr;
+      const double x = std::strtod(token.c_str(), &end);
+      if (*end == '\0' && std::isfinite(x)) continue;
+      const auto line = 1 + std::count(text.begin(), text.begin() + it->position(), '\n');
+      throw std::runtime_error(path.string() + ":" + std::to_string(line) + ": " + (*it)[1].str() +
+                               "=\"" + value + "\": expected finite numbers, got " + token);
+    }
+  }
+}
+
 urdf::ModelInterfaceSharedPtr ParseUrdf(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path.string() + ": cannot read URDF file");
-  std::stringstream text;
-  text << in.rdbuf();
+  std::string error;
+  const std::string text = core::ReadText(path.string(), &error);
+  if (!error.empty())
+    throw std::runtime_error(path.string() + ": cannot read URDF file (" + error + ")");
+  CheckNumbers(text, path);
   // console_bridge's handler is process-global: serialize loads.
   static std::mutex mutex;
   std::lock_guard<std::mutex> lock(mutex);
@@ -36,7 +63,7 @@ urdf::ModelInterfaceSharedPtr ParseUrdf(const std::filesystem::path& path) {
   console_bridge::useOutputHandler(&handler);
   urdf::ModelInterfaceSharedPtr model;
   try {
-    model = urdf::parseURDF(text.str());
+    model = urdf::parseURDF(text);
   } catch (const std::exception& e) {
     handler.lines.push_back(e.what());
   }
@@ -84,6 +111,13 @@ Primitive ToPrimitive(const urdf::Geometry& g, const urdf::Pose& origin, const s
   return p;
 }
 
+// A number as a message shows it: "nan" and "inf" as such, not std::to_string's 0.000000.
+std::string Num(double x) {
+  std::ostringstream out;
+  out << x;
+  return out.str();
+}
+
 // Inertia about the COM in the inertial frame I, rotated to its principal axes. Keeps the
 // products of inertia: dropping them would misplace the leg's swing dynamics.
 void SetInertia(const urdf::Inertial& in, LinkModel& link) {
@@ -115,6 +149,18 @@ void SetParentJoint(const urdf::Joint& j, const std::string& file, LinkModel& m)
       const double inf = std::numeric_limits<double>::infinity();
       m.lower_rad = m.continuous || !j.limits ? -inf : j.limits->lower;
       m.upper_rad = m.continuous || !j.limits ? inf : j.limits->upper;
+      if (!m.continuous && j.limits) {
+        const urdf::JointLimits& l = *j.limits;
+        if (!std::isfinite(l.lower) || !std::isfinite(l.upper) || !(l.lower <= l.upper))
+          throw std::runtime_error(jwhere +
+                                   ": <limit> must have finite lower <= upper, got lower " +
+                                   Num(l.lower) + ", upper " + Num(l.upper) + " rad");
+        if (!std::isfinite(l.effort) || l.effort < 0 || !std::isfinite(l.velocity) ||
+            l.velocity < 0)
+          throw std::runtime_error(
+              jwhere + ": <limit> effort and velocity must be finite and >= " + "0, got effort " +
+              Num(l.effort) + " N m, velocity " + Num(l.velocity) + " rad/s");
+      }
       break;
     }
     case urdf::Joint::FIXED:
@@ -127,6 +173,28 @@ void SetParentJoint(const urdf::Joint& j, const std::string& file, LinkModel& m)
   }
 }
 
+// Why a link's inertial cannot be a rigid body's, or "": a finite mass > 0, a finite tensor,
+// principal moments >= 0 that obey the triangle inequality (each at most the sum of the other
+// two, as for any real mass distribution). Bullet would integrate anything, and "survive".
+std::string InertialProblem(const urdf::Inertial& in, const Eigen::Vector3d& principal) {
+  if (!std::isfinite(in.mass) || !(in.mass > 0))
+    return "<mass value> must be a finite number > 0 kg, got " + Num(in.mass);
+  for (double v : {in.ixx, in.ixy, in.ixz, in.iyy, in.iyz, in.izz})
+    if (!std::isfinite(v)) return "<inertia> must be finite, got a value " + Num(v);
+  const std::string moments = "principal moments " + Num(principal[0]) + ", " + Num(principal[1]) +
+                              ", " + Num(principal[2]);
+  if (principal.minCoeff() < 0)
+    return "inertia tensor is not positive semi-definite (" + moments + " kg m^2)";
+  const double tolerance = 1e-9 + 1e-6 * principal.sum();
+  for (int k = 0; k < 3; ++k) {
+    if (principal[k] > principal[(k + 1) % 3] + principal[(k + 2) % 3] + tolerance)
+      return "inertia breaks the triangle inequality (each principal moment at most the sum of "
+             "the other two; " +
+             moments + " kg m^2)";
+  }
+  return "";
+}
+
 // One URDF link as a LinkModel: inertia, shapes and the joint from its parent.
 LinkModel ReadLink(const urdf::Link& link, int parent, const std::string& file) {
   const std::string where = file + ": link '" + link.name + "'";
@@ -134,12 +202,17 @@ LinkModel ReadLink(const urdf::Link& link, int parent, const std::string& file) 
   m.name = link.name;
   m.parent = parent;
   if (!link.inertial) throw std::runtime_error(where + " has no <inertial>");
-  if (!(link.inertial->mass > 0))
-    throw std::runtime_error(where + ": <mass value> must be > 0, got " +
-                             std::to_string(link.inertial->mass));
+  if (!std::isfinite(link.inertial->mass) || !(link.inertial->mass > 0))
+    throw std::runtime_error(where + ": " +
+                             InertialProblem(*link.inertial, Eigen::Vector3d::Zero()));
+  for (double v : {link.inertial->ixx, link.inertial->ixy, link.inertial->ixz, link.inertial->iyy,
+                   link.inertial->iyz, link.inertial->izz})
+    if (!std::isfinite(v))  // before the eigensolver, which would make NaNs of it
+      throw std::runtime_error(where + ": " +
+                               InertialProblem(*link.inertial, Eigen::Vector3d::Zero()));
   SetInertia(*link.inertial, m);
-  if (m.inertia_B.minCoeff() < 0)
-    throw std::runtime_error(where + ": inertia tensor is not positive semi-definite");
+  if (const std::string problem = InertialProblem(*link.inertial, m.inertia_B); !problem.empty())
+    throw std::runtime_error(where + ": " + problem);
   for (const auto& c : link.collision_array)
     if (c && c->geometry) m.collisions.push_back(ToPrimitive(*c->geometry, c->origin, where));
   for (const auto& v : link.visual_array) {

@@ -146,7 +146,7 @@ TEST_F(BadUrdf, Unreadable) {
     BuildRobotModel(spec);
     FAIL() << "no error";
   } catch (const std::runtime_error& e) {
-    EXPECT_STREQ(e.what(), "/nonexistent/robot.urdf: cannot read URDF file");
+    EXPECT_STREQ(e.what(), "/nonexistent/robot.urdf: cannot read URDF file (no such file)");
   }
 }
 
@@ -165,7 +165,8 @@ TEST_F(BadUrdf, ZeroMass) {
       Error(Robot("<link name='base'><inertial><mass value='0'/><inertia "
                   "ixx='1' ixy='0' ixz='0' iyy='1' iyz='0' izz='1'/>"
                   "</inertial></link>"));
-  EXPECT_EQ(e, path_.string() + ": link 'base': <mass value> must be > 0, got 0.000000");
+  EXPECT_EQ(e,
+            path_.string() + ": link 'base': <mass value> must be a finite number > 0 kg, got 0");
 }
 
 TEST_F(BadUrdf, NegativeMass) {
@@ -173,7 +174,58 @@ TEST_F(BadUrdf, NegativeMass) {
       Error(Robot("<link name='base'><inertial><mass value='-2'/><inertia "
                   "ixx='1' ixy='0' ixz='0' iyy='1' iyz='0' izz='1'/>"
                   "</inertial></link>"));
-  EXPECT_EQ(e, path_.string() + ": link 'base': <mass value> must be > 0, got -2.000000");
+  EXPECT_EQ(e,
+            path_.string() + ": link 'base': <mass value> must be a finite number > 0 kg, got -2");
+}
+
+std::string OneLink(const std::string& mass, const std::string& ixx, const std::string& iyy,
+                    const std::string& izz) {
+  return Robot("<link name='base'><inertial><mass value='" + mass + "'/><inertia ixx='" + ixx +
+               "' ixy='0' ixz='0' iyy='" + iyy + "' iyz='0' izz='" + izz + "'/></inertial></link>");
+}
+
+TEST_F(BadUrdf, NumbersThatAreNotFiniteAreNamedWithTheirLine) {
+  // urdfdom itself would read these as 0 or infinity
+  for (const char* bad : {"nan", "inf", "1e999", "-INF", "1.0x"}) {
+    const std::string e = Error(OneLink(bad, "1", "1", "1"));
+    EXPECT_EQ(e, path_.string() + ":1: value=\"" + bad + "\": expected finite numbers, got " + bad);
+  }
+  const std::string e = Error(Robot(
+      std::string("<link name='base'>") + kInertial + "</link>\n<link name='leg'>" + kInertial +
+      "</link>\n<joint name='hip' type='revolute'><parent "
+      "link='base'/><child link='leg'/><origin xyz='0 nan 0'/>"
+      "<limit lower='-1' upper='1' effort='1' velocity='1'/></joint>"));
+  EXPECT_EQ(e, path_.string() + ":3: xyz=\"0 nan 0\": expected finite numbers, got nan");
+}
+
+TEST_F(BadUrdf, InertiaBreakingTheTriangleInequality) {
+  // no mass distribution has Izz > Ixx + Iyy
+  std::string e = Error(OneLink("1", "0.001", "0.001", "0.01"));
+  EXPECT_EQ(e, path_.string() +
+                   ": link 'base': inertia breaks the triangle inequality (each principal moment "
+                   "at most the sum of the other two; principal moments 0.001, 0.001, 0.01 kg "
+                   "m^2)");
+  // a thin rod (one moment zero, the other two equal) is a real body
+  e = Error(OneLink("1", "0", "0.01", "0.01"));
+  EXPECT_EQ(e.find("triangle"), std::string::npos) << e;
+}
+
+TEST_F(BadUrdf, NegativeDefiniteInertia) {
+  const std::string e = Error(OneLink("1", "-0.001", "0.001", "0.001"));
+  EXPECT_EQ(e, path_.string() +
+                   ": link 'base': inertia tensor is not positive semi-definite (principal "
+                   "moments -0.001, 0.001, 0.001 kg m^2)");
+}
+
+TEST_F(BadUrdf, JointLimitsLowerAboveUpper) {
+  const std::string e = Error(
+      Robot(std::string("<link name='base'>") + kInertial + "</link><link name='leg'>" + kInertial +
+            "</link><joint name='hip' type='revolute'><parent link='base'/>"
+            "<child link='leg'/><axis xyz='0 1 0'/><limit lower='1' upper='-1' "
+            "effort='1' velocity='1'/></joint>"));
+  EXPECT_EQ(e, path_.string() +
+                   ": joint 'hip': <limit> must have finite lower <= upper, got lower 1, upper -1 "
+                   "rad");
 }
 
 TEST_F(BadUrdf, UnsupportedJointType) {
