@@ -92,6 +92,15 @@ void CountStatus(core::EpisodeStatus status, StatusCounts& counts) {
   }
 }
 
+}  // namespace
+
+bool EntersMetricAggregates(core::EpisodeStatus status, const std::string& metric) {
+  if (metric == "survived" || metric == "end_time_s") return true;
+  return status != core::EpisodeStatus::kDiverged && status != core::EpisodeStatus::kError;
+}
+
+namespace {
+
 AggregateRow Summarise(const std::vector<const metrics::EpisodeRecord*>& group,
                        const std::vector<metrics::MetricInfo>& infos,
                        const BootstrapOptions& bootstrap) {
@@ -124,7 +133,9 @@ AggregateRow Summarise(const std::vector<const metrics::EpisodeRecord*>& group,
     std::vector<double> values;
     for (const auto* r : group) {
       const auto it = r->metrics.find(info.name);
-      if (it == r->metrics.end() || std::isnan(it->second))
+      if (!EntersMetricAggregates(r->status, info.name))
+        ++m.broken_count;
+      else if (it == r->metrics.end() || std::isnan(it->second))
         ++m.nan_count;
       else
         values.push_back(it->second);

@@ -46,10 +46,17 @@ struct Interval {
   double high = std::numeric_limits<double>::quiet_NaN();
 };
 
+// The aggregation rule: an episode that survived or fell contributes its metrics (a fallen one
+// judged on its steady window up to the fall); one that diverged or ended in error contributes
+// to survival and end_time_s only, since its numbers came from a physics or a policy that had
+// blown up (a diverged episode once put 1,084,742 m into a group's turning radius).
+bool EntersMetricAggregates(core::EpisodeStatus status, const std::string& metric);
+
 struct MetricSummary {
   metrics::MetricInfo info;  // name, unit, direction, as given in AggregateOptions
   int count = 0;             // values that entered the statistics (not NaN)
   int nan_count = 0;         // values that were NaN or missing, excluded
+  int broken_count = 0;      // episodes that diverged or ended in error, excluded (see below)
   double mean = std::numeric_limits<double>::quiet_NaN();
   double std = std::numeric_limits<double>::quiet_NaN();  // sample std over episodes
   double median = std::numeric_limits<double>::quiet_NaN();

@@ -12,7 +12,7 @@ const char* const kProvenanceColumns[] = {"schema_version", "solobench_version",
 
 // Metric columns are "<name>_<statistic>"; names end in their unit, statistics come last.
 const char* const kMetricStatistics[] = {"mean",    "std",   "median",   "ci_low",
-                                         "ci_high", "count", "nan_count"};
+                                         "ci_high", "count", "nan_count", "broken_count"};
 
 // One key field of an episode row as a cell: numbers in full precision, the status by name.
 std::string Cell(const std::string& v) { return v; }
@@ -85,6 +85,7 @@ void CsvReporter::OnAdd(const std::vector<AggregateRow>& rows, const std::string
         cells.push_back(FormatFull(v));
       cells.push_back(std::to_string(m.count));
       cells.push_back(std::to_string(m.nan_count));
+      cells.push_back(std::to_string(m.broken_count));
     }
     Line(std::move(cells));
   }

@@ -99,6 +99,7 @@ ordered_json ToJson(const AggregateRow& row) {
                                  {"direction", DirectionName(m.info.direction)},
                                  {"count", m.count},
                                  {"nan_count", m.nan_count},
+                                 {"broken_count", m.broken_count},
                                  {"mean", Number(m.mean)},
                                  {"std", Number(m.std)},
                                  {"median", Number(m.median)},

@@ -164,6 +164,8 @@ void MarkdownReporter::OnAdd(const std::vector<AggregateRow>& rows, const std::s
                 : m.info.direction == metrics::Direction::kHigherIsBetter ? " (higher is better)"
                                                                           : "");
     out_ << "\nMean ± std over episodes: " << units << ".\n";
+    out_ << "\nMetrics average the episodes that survived or fell (a fallen one judged up to\n"
+            "its fall); those that diverged or ended in error count in survival only.\n";
   }
   out_ << "\n";
 }

@@ -41,9 +41,10 @@ TEST(AggregateFigures, SweepDrawsAMetricAgainstTheNumberInTheLabel) {
   const PlotResult r = PlotSweep(rows, spec, dir, "sweep");
   ExpectPlot(r, dir, "sweep", {"solo8", "solo9", "push (m/s)", "distance_m (m)"});
   const std::string dat = Slurp(r.data);
-  // mean distance 10 - 2 push + 0.5 mean(episode) = 9.5 at 0.5, 8.5 at 1.0
+  // distance 10 - 2 push + 0.5 episode: a mean of 9.5 at 0.5, and 8.4 at 1.0, where each robot
+  // has one episode 2 (9 m) that diverged or ended in error, whose distance is left out
   EXPECT_TRUE(Contains(dat, "0.5 9.5 ")) << dat;
-  EXPECT_TRUE(Contains(dat, "\n1 8.5 ")) << dat;
+  EXPECT_TRUE(Contains(dat, "\n1 8.4 ")) << dat;
 
   spec = SweepSpec{};  // survival, the default
   const PlotResult s = PlotSweep(rows, spec, dir, "sweep_survival");

@@ -39,7 +39,9 @@ TEST(JsonReporter, StableKeyOrderAndNullForNaN) {
   const auto& solo8 = j["tables"][0]["groups"][0];
   EXPECT_EQ(solo8["keys"]["robot"], "solo8");
   EXPECT_EQ(solo8["status"]["fell"], 2);
-  EXPECT_EQ(solo8["metrics"]["slip_pct"]["nan_count"], 3);
+  // the two falls have no slip; the diverged episode's is left out, counted apart
+  EXPECT_EQ(solo8["metrics"]["slip_pct"]["nan_count"], 2);
+  EXPECT_EQ(solo8["metrics"]["slip_pct"]["broken_count"], 1);
   EXPECT_EQ(solo8["metrics"]["yaw_rate_mae_rad_s"]["direction"], "lower");
   EXPECT_EQ(j["tables"][0]["bootstrap"]["resamples"], kDefaultBootstrapResamples);
 }
