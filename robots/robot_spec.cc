@@ -194,6 +194,10 @@ class SpecReader {
     r_.Map(v, p, [this](const std::string& name, const Json& var, const std::string& vp) {
       if (!r_.Is(var, vp, name != "default", "a variant name other than \"default\" (implicit)"))
         return;
+      // it names render and trajectory files: "../x" would write outside the results folder
+      if (!r_.Is(Json(name), vp, core::IsFileSafeName(name),
+                 "a variant name of letters, digits and _ . - (not starting with . or -)"))
+        return;
       VariantSpec variant{name, "", {}};
       core::FieldCollector c(r_);
       c.Required("description", variant.description);

@@ -1,6 +1,7 @@
 #include "harness/core/json_reader.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -43,6 +44,13 @@ std::string Pointer(const std::string& parent, const std::string& key) {
 
 std::string Pointer(const std::string& parent, size_t index) {
   return parent + "/" + std::to_string(index);
+}
+
+bool IsFileSafeName(const std::string& name) {
+  if (name.empty() || name.size() > 128 || name[0] == '.' || name[0] == '-') return false;
+  return std::all_of(name.begin(), name.end(), [](unsigned char c) {
+    return std::isalnum(c) || c == '_' || c == '.' || c == '-';
+  });
 }
 
 std::string ReadText(const std::string& path, std::string* error, std::uintmax_t max_bytes) {

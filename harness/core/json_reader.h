@@ -50,6 +50,10 @@ std::string Describe(const Json& v);
 std::string Pointer(const std::string& parent, const std::string& key);
 std::string Pointer(const std::string& parent, size_t index);
 
+// Whether `name` can be part of a file name: letters, digits, '_', '.', '-', not starting with
+// '.' or '-' (no "..", no hidden files, no option-like names), at most 128 characters.
+bool IsFileSafeName(const std::string& name);
+
 // ---- files ---------------------------------------------------------------------------------
 
 // What solobench reads as JSON is bounded, so that no file, however broken or hostile, can

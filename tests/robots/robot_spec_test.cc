@@ -12,6 +12,8 @@
 #include <unistd.h>
 #include <nlohmann/json.hpp>
 
+#include "harness/core/json_reader.h"
+
 namespace solobench::robots {
 namespace {
 
@@ -391,6 +393,19 @@ TEST_F(RobotSpecFileTest, AngleOnlyWithLockedMode) {
   EXPECT_EQ(Error(j), File() +
                           ": /variants/fixed/joints/knee/angle_rad: expected no angle_rad "
                           "unless mode is \"locked\", got -1");
+}
+
+// A variant's name becomes part of file names (renders, trajectories): no path in it.
+TEST_F(RobotSpecFileTest, VariantNamesAreFileSafe) {
+  for (const std::string bad : {"../../x", "a/b", ".hidden", "-rf", "tab\tname", ""}) {
+    Json j = Tiny();
+    j["variants"][bad] = j["variants"]["fixed"];
+    j["variants"].erase("fixed");
+    EXPECT_EQ(Error(j), File() + ": " + solobench::core::Pointer("/variants", bad) +
+                            ": expected a variant name of letters, digits and _ . - (not "
+                            "starting with . or -), got " +
+                            solobench::core::Describe(Json(bad)));
+  }
 }
 
 // Errors come in the order of the file, not of the schema: here variants precede the models.
