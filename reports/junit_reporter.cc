@@ -88,6 +88,15 @@ void JUnitReporter::OnEnd() {
     }
     out_ << "  </testsuite>\n";
   }
+  if (planned_ > records_.size()) {
+    const std::string missing = std::to_string(planned_ - records_.size()) + " of " +
+                                std::to_string(planned_) + " episodes did not run";
+    out_ << "  <testsuite name=\"solobench.run\" tests=\"1\" failures=\"0\" errors=\"1\">\n"
+         << "    <testcase classname=\"solobench.run\" name=\"incomplete\">\n"
+         << "      <error type=\"incomplete\" message=\"" << XmlEscape(missing)
+         << "\">the run was interrupted or failed; --resume continues it</error>\n"
+         << "    </testcase>\n  </testsuite>\n";
+  }
   out_ << "</testsuites>\n";
 }
 

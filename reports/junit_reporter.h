@@ -12,7 +12,10 @@ namespace solobench::reports {
 
 class JUnitReporter : public Reporter {
  public:
-  explicit JUnitReporter(std::ostream& out) : out_(out) {}
+  // `planned`: the episodes the run set out to run (0: unknown). When fewer rows are given (an
+  // interrupted or failed run), the file says so with an <error> test case, so that CI never
+  // reads a partial run as green.
+  explicit JUnitReporter(std::ostream& out, size_t planned = 0) : out_(out), planned_(planned) {}
 
  protected:
   void OnBegin(const RunContext& context) override;
@@ -22,6 +25,7 @@ class JUnitReporter : public Reporter {
 
  private:
   std::ostream& out_;
+  size_t planned_;
   RunContext context_;
   std::vector<metrics::EpisodeRecord> records_;
 };

@@ -63,6 +63,7 @@ void AddReportCommand(CLI::App& app, const GlobalOptions& global, int& exit_code
     req.group_by = *group_by;
     req.run_provenance = store.RunProvenance();
     req.robots_dir = global.robots_dir;
+    req.planned_episodes = store.PlannedJobs();
     const auto written = run::WriteOutputs(records, context, req, std::cout);
     if (*plots) {
       reports::ResultPlotsRequest plot_request;

@@ -198,6 +198,7 @@ int Run(const RunCliOptions& o, const GlobalOptions& global, const std::vector<s
   req.group_by = group_by;
   req.run_provenance = store.RunProvenance();
   req.robots_dir = global.robots_dir;
+  req.planned_episodes = jobs.size();
   const auto written = run::WriteOutputs(records, context, req, std::cout);
   std::cerr << "wrote";
   for (const auto& p : written) std::cerr << " " << p.filename().string();

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "harness/core/json_reader.h"
 #include "harness/policy/onnx_graph.h"
 #include "harness/policy/onnx_planner.h"
 
@@ -23,12 +24,17 @@ OnnxModel::~OnnxModel() = default;
 
 std::shared_ptr<const OnnxModel> OnnxModel::Load(const std::filesystem::path& file,
                                                  int input_width) {
-  std::ifstream in(file, std::ios::binary);
-  std::error_code ec;
-  if (!in || std::filesystem::is_directory(file, ec))
-    throw std::runtime_error(file.string() + ": cannot read the ONNX model");
+  // exported actor networks are kilobytes to a few megabytes; 256 MB bounds a hostile file
+  constexpr std::uintmax_t kMaxModelBytes = 256u << 20;
+  std::string error;
+  const std::string bytes = core::ReadText(file.string(), &error, kMaxModelBytes);
+  if (!error.empty())
+    throw std::runtime_error(file.string() + ": cannot read the ONNX model (" + error + ")");
+  // an empty protobuf message parses, as a model with nothing in it: say what it is
+  if (bytes.empty())
+    throw std::runtime_error(file.string() + ": expected an ONNX model, got an empty file");
   onnx::ModelProto proto;
-  if (!proto.ParseFromIstream(&in))
+  if (!proto.ParseFromString(bytes))
     throw std::runtime_error(file.string() +
                              ": not a valid ONNX model (protobuf parse failed: truncated or not "
                              "an .onnx file)");

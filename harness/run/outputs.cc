@@ -197,7 +197,8 @@ std::vector<std::filesystem::path> WriteOutputs(const std::vector<metrics::Episo
   if (want("html")) written.push_back(WriteHtml(records, context, request));
   if (want("junit"))
     emit(
-        "junit.xml", [](std::ostream& o) { return reports::JUnitReporter(o); },
+        "junit.xml",
+        [&](std::ostream& o) { return reports::JUnitReporter(o, request.planned_episodes); },
         [&](reports::Reporter& r) { r.AddRecords(records); });
   if (want("tex")) {
     std::ostringstream paper;

@@ -27,6 +27,9 @@ struct OutputRequest {
   // policies' learning curves it draws (empty: none).
   std::vector<std::string> run_provenance;
   std::filesystem::path robots_dir;
+  // junit: the episodes the run planned (ResultStore::PlannedJobs); more than the records
+  // given marks the file incomplete. 0: unknown.
+  size_t planned_episodes = 0;
 };
 
 // Writes the files and prints the summary table (without provenance) to `console`. Returns the

@@ -339,6 +339,12 @@ std::vector<metrics::EpisodeRecord> ResultStore::Records() const {
   return out;
 }
 
+size_t ResultStore::PlannedJobs() const {
+  Statement s(db_, "SELECT jobs FROM runs ORDER BY run_id DESC LIMIT 1", path_);
+  return sqlite3_step(s.get()) == SQLITE_ROW ? static_cast<size_t>(sqlite3_column_int64(s.get(), 0))
+                                             : 0;
+}
+
 std::vector<std::string> ResultStore::RunProvenance() const {
   std::vector<std::string> out;
   Statement s(db_, "SELECT provenance FROM runs ORDER BY run_id", path_);

@@ -39,6 +39,8 @@ class ResultStore {
   std::set<std::string> FinishedHashes() const;
   // Every episode row, ordered by job index then hash.
   std::vector<metrics::EpisodeRecord> Records() const;
+  // The episodes the latest run planned (its `jobs`); 0 when no run is stored.
+  size_t PlannedJobs() const;
   // Provenance JSON of every run, oldest first.
   std::vector<std::string> RunProvenance() const;
   const std::filesystem::path& path() const { return path_; }

@@ -140,8 +140,9 @@ TEST(RunE2E, KilledAndResumedGivesTheUninterruptedRows) {
 
 TEST(RunE2E, InterruptKeepsFinishedEpisodesAndExits130) {
   const auto dir = Fresh("sigint");
-  const pid_t pid =
-      Spawn({"run", kScenario, "--out", dir.string(), "-j", "1", "--episodes", "20"}, dir / "log");
+  const pid_t pid = Spawn({"run", kScenario, "--out", dir.string(), "-j", "1", "--episodes", "20",
+                           "--format", "md,junit"},
+                          dir / "log");
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
   while (StoredRows(dir) < 3 && std::chrono::steady_clock::now() < deadline)
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
@@ -149,8 +150,14 @@ TEST(RunE2E, InterruptKeepsFinishedEpisodesAndExits130) {
   EXPECT_EQ(Wait(pid), 130);
   const std::string log = ReadAll(dir / "log");
   EXPECT_NE(log.find("interrupted:"), std::string::npos) << log;
-  EXPECT_GE(StoredRows(dir), 3u);
+  const size_t stored = StoredRows(dir);
+  EXPECT_GE(stored, 3u);
   EXPECT_TRUE(std::filesystem::exists(dir / "report.md"));  // reports of what finished
+  // the JUnit file does not pass a partial run: it says how much is missing
+  const std::string junit = ReadAll(dir / "junit.xml");
+  const std::string missing = std::to_string(240 - stored) + " of 240 episodes did not run";
+  EXPECT_NE(junit.find("<error type=\"incomplete\" message=\"" + missing + "\""), std::string::npos)
+      << junit;
 }
 
 TEST(RunE2E, BadScenarioFailsWithEveryProblemAndExit2) {

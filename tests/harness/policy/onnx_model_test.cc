@@ -141,7 +141,11 @@ TEST(OnnxModel, TruncatedOrMissingFileNamesTheFile) {
                               ": not a valid ONNX model (protobuf parse failed: truncated or not "
                               "an .onnx file)");
   const auto missing = good.parent_path() / "missing.onnx";
-  EXPECT_EQ(ErrorOf(missing), missing.string() + ": cannot read the ONNX model");
+  EXPECT_EQ(ErrorOf(missing), missing.string() + ": cannot read the ONNX model (no such file)");
+  const auto empty = good.parent_path() / "empty.onnx";
+  std::ofstream(empty, std::ios::binary).flush();
+  EXPECT_EQ(ErrorOf(empty), empty.string() + ": expected an ONNX model, got an empty file");
+  EXPECT_EQ(ErrorOf("/dev/zero"), "/dev/zero: cannot read the ONNX model (not a regular file)");
 }
 
 // A real torch.onnx.export (fixtures/make_fixtures.py): our outputs match PyTorch's.
