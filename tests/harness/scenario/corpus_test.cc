@@ -54,7 +54,7 @@ TEST(CorpusTest, EveryMalformedFileGivesItsExpectedLines) {
     ASSERT_TRUE(fs::exists(expected_file)) << "no " << expected_file.filename();
     EXPECT_EQ(actual, Read(expected_file));
   }
-  EXPECT_GE(files, 30);
+  EXPECT_GE(files, 150);
 }
 
 TEST(CorpusTest, EveryExpectedFileHasItsScenario) {
