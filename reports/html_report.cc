@@ -205,25 +205,15 @@ std::vector<fs::path> HtmlReport::Files() const {
   return out;
 }
 
-HtmlReport WriteHtmlReport(const std::vector<metrics::EpisodeRecord>& records,
-                           const RunContext& context, const HtmlReportRequest& request,
-                           const fs::path& html_dir) {
-  core::CreateDirectories(html_dir);
-  HtmlReport report;
-  report.index = html_dir / "index.html";
+namespace {
 
-  // plots
-  if (request.plots) {
-    ResultPlotsRequest plots = request.plot_request;
-    if (plots.trajectories_dir.empty())
-      plots.trajectories_dir = request.results_dir / "trajectories";
-    report.plots = PlotResults(records, plots, html_dir / "plots");
-  }
-
-  // renders, copied with their folders, in name order
-  const fs::path renders_dir = request.results_dir / "renders";
-  std::vector<fs::path> renders;  // relative to renders_dir
-  if (!request.results_dir.empty() && fs::is_directory(renders_dir))
+// The results folder's renders, copied with their folders into html_dir/renders in name
+// order; returns their paths relative to renders/.
+std::vector<fs::path> CopyRenders(const fs::path& results_dir, const fs::path& html_dir,
+                                  std::vector<fs::path>* copied) {
+  const fs::path renders_dir = results_dir / "renders";
+  std::vector<fs::path> renders;
+  if (!results_dir.empty() && fs::is_directory(renders_dir))
     for (const auto& e : fs::recursive_directory_iterator(renders_dir))
       if (e.is_regular_file() && IsRender(e.path()))
         renders.push_back(fs::relative(e.path(), renders_dir));
@@ -234,27 +224,20 @@ HtmlReport WriteHtmlReport(const std::vector<metrics::EpisodeRecord>& records,
     const fs::path to = html_dir / "renders" / r;
     core::CreateDirectories(to.parent_path());
     core::CopyFileAtomically(renders_dir / r, to);
-    report.renders.push_back(to);
+    copied->push_back(to);
   }
+  return renders;
+}
 
-  // the tables
+// "Results": one table per grouping of the request (by default scenario, robot, variant, gait,
+// condition).
+void Tables(std::ostream& out, const std::vector<metrics::EpisodeRecord>& records,
+            const HtmlReportRequest& request, int failed) {
   std::vector<metrics::MetricInfo> infos;
   for (const auto& name : request.metrics)
     if (const auto* m = metrics::FindMetric(name)) infos.push_back(*m);
   auto groupings = request.groupings;
   if (groupings.empty()) groupings = {{"scenario", "robot", "variant", "gait", "condition_label"}};
-
-  std::ostringstream out;
-  out << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
-      << "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
-      << "<title>" << HtmlEscape(request.heading) << "</title>\n<style>" << kStyle
-      << "</style>\n</head>\n<body>\n<h1>" << HtmlEscape(request.heading) << "</h1>\n";
-
-  out << "<h2 id=\"provenance\">Provenance</h2>\n";
-  Provenance(out, context, request.run_provenance);
-
-  int failed = 0;
-  for (const auto& r : records) failed += r.status != core::EpisodeStatus::kSurvived;
   out << "<h2 id=\"tables\">Results</h2>\n<p class=\"note\">" << records.size() << " episodes, "
       << failed << " did not survive. Survival: mean ± sample std over repeats; interval: "
       << "percentile bootstrap over episodes. Metrics: mean ± sample std over episodes.</p>\n";
@@ -268,7 +251,72 @@ HtmlReport WriteHtmlReport(const std::vector<metrics::EpisodeRecord>& records,
     out << "<h3>" << HtmlEscape(rows.empty() ? title : DefaultTitle(rows)) << "</h3>\n";
     Table(out, rows);
   }
+}
 
+// "Episodes that did not survive": their rows, then the stills rendered of them.
+void FailedEpisodes(std::ostream& out, const std::vector<metrics::EpisodeRecord>& records,
+                    const std::vector<fs::path>& renders, int failed) {
+  out << "<h2 id=\"failed\">Episodes that did not survive</h2>\n";
+  if (failed == 0) {
+    out << "<p class=\"note\">Every episode survived.</p>\n";
+    return;
+  }
+  out << "<div "
+         "class=\"wide\"><table>\n<thead><tr><th>scenario</th><th>robot</th><th>variant</"
+         "th><th>gait</th>"
+         "<th>condition</th><th>repeat</th><th>episode</th><th>seed</th><th>status</th>"
+         "<th>reason</th><th>end (s)</th><th>job</th></tr></thead>\n<tbody>\n";
+  for (const auto& r : records) {
+    if (r.status == core::EpisodeStatus::kSurvived) continue;
+    out << "<tr class=\"failed\">" << Td(r.scenario) << Td(r.robot) << Td(r.variant) << Td(r.gait)
+        << Td(r.condition_label) << Td(std::to_string(r.repeat), true)
+        << Td(std::to_string(r.episode), true) << Td(std::to_string(r.seed), true)
+        << Td(core::ToString(r.status)) << Td(r.reason) << Td(FormatFixed(r.end_time_s, 2), true)
+        << "<td><code>" << HtmlEscape(Short(r.job_hash)) << "</code></td></tr>\n";
+  }
+  out << "</tbody>\n</table></div>\n";
+  bool heading = false;
+  for (const auto& r : records) {
+    if (r.status == core::EpisodeStatus::kSurvived || r.job_hash.empty()) continue;
+    const std::string key = r.job_hash.size() > 8 ? r.job_hash.substr(0, 8) : r.job_hash;
+    for (const auto& f : renders) {
+      if (f.filename().string().find(key) == std::string::npos) continue;
+      if (!heading) out << "<h3>Stills of failed episodes</h3>\n";
+      heading = true;
+      Media(out, fs::path("renders") / f,
+            r.robot + " " + r.variant + " " + r.condition_label + " repeat " +
+                std::to_string(r.repeat) + " episode " + std::to_string(r.episode) + ": " +
+                core::ToString(r.status) + std::string(" (") + r.reason + ")");
+    }
+  }
+}
+
+}  // namespace
+
+HtmlReport WriteHtmlReport(const std::vector<metrics::EpisodeRecord>& records,
+                           const RunContext& context, const HtmlReportRequest& request,
+                           const fs::path& html_dir) {
+  core::CreateDirectories(html_dir);
+  HtmlReport report;
+  report.index = html_dir / "index.html";
+  if (request.plots) {
+    ResultPlotsRequest plots = request.plot_request;
+    if (plots.trajectories_dir.empty())
+      plots.trajectories_dir = request.results_dir / "trajectories";
+    report.plots = PlotResults(records, plots, html_dir / "plots");
+  }
+  const std::vector<fs::path> renders = CopyRenders(request.results_dir, html_dir, &report.renders);
+  int failed = 0;
+  for (const auto& r : records) failed += r.status != core::EpisodeStatus::kSurvived;
+
+  std::ostringstream out;
+  out << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
+      << "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
+      << "<title>" << HtmlEscape(request.heading) << "</title>\n<style>" << kStyle
+      << "</style>\n</head>\n<body>\n<h1>" << HtmlEscape(request.heading) << "</h1>\n";
+  out << "<h2 id=\"provenance\">Provenance</h2>\n";
+  Provenance(out, context, request.run_provenance);
+  Tables(out, records, request, failed);
   if (!report.plots.empty()) {
     out << "<h2 id=\"plots\">Plots</h2>\n<p class=\"note\">Each figure's data (.dat) and gnuplot "
         << "script (.gp) are beside it in plots/; edit the script and run gnuplot to "
@@ -278,46 +326,11 @@ HtmlReport WriteHtmlReport(const std::vector<metrics::EpisodeRecord>& records,
       Media(out, fs::path("plots") / image.filename(), p.title);
     }
   }
-
   if (!renders.empty()) {
     out << "<h2 id=\"renders\">Renders</h2>\n";
     for (const auto& r : renders) Media(out, fs::path("renders") / r, CaptionFromFileName(r));
   }
-
-  out << "<h2 id=\"failed\">Episodes that did not survive</h2>\n";
-  if (failed == 0) {
-    out << "<p class=\"note\">Every episode survived.</p>\n";
-  } else {
-    out << "<div "
-           "class=\"wide\"><table>\n<thead><tr><th>scenario</th><th>robot</th><th>variant</"
-           "th><th>gait</th>"
-           "<th>condition</th><th>repeat</th><th>episode</th><th>seed</th><th>status</th>"
-           "<th>reason</th><th>end (s)</th><th>job</th></tr></thead>\n<tbody>\n";
-    for (const auto& r : records) {
-      if (r.status == core::EpisodeStatus::kSurvived) continue;
-      out << "<tr class=\"failed\">" << Td(r.scenario) << Td(r.robot) << Td(r.variant) << Td(r.gait)
-          << Td(r.condition_label) << Td(std::to_string(r.repeat), true)
-          << Td(std::to_string(r.episode), true) << Td(std::to_string(r.seed), true)
-          << Td(core::ToString(r.status)) << Td(r.reason) << Td(FormatFixed(r.end_time_s, 2), true)
-          << "<td><code>" << HtmlEscape(Short(r.job_hash)) << "</code></td></tr>\n";
-    }
-    out << "</tbody>\n</table></div>\n";
-    bool heading = false;
-    for (const auto& r : records) {
-      if (r.status == core::EpisodeStatus::kSurvived || r.job_hash.empty()) continue;
-      const std::string key = r.job_hash.size() > 8 ? r.job_hash.substr(0, 8) : r.job_hash;
-      for (const auto& f : renders) {
-        if (f.filename().string().find(key) == std::string::npos) continue;
-        if (!heading) out << "<h3>Stills of failed episodes</h3>\n";
-        heading = true;
-        Media(out, fs::path("renders") / f,
-              r.robot + " " + r.variant + " " + r.condition_label + " repeat " +
-                  std::to_string(r.repeat) + " episode " + std::to_string(r.episode) + ": " +
-                  core::ToString(r.status) + std::string(" (") + r.reason + ")");
-      }
-    }
-  }
-
+  FailedEpisodes(out, records, renders, failed);
   out << "<script>" << kImageCheck << "</script>\n</body>\n</html>\n";
   core::WriteFileAtomically(report.index, out.str());
   return report;
