@@ -61,11 +61,9 @@ std::string ReadText(const std::string& path, std::string* error, std::uintmax_t
   if (!fs::is_regular_file(st)) return *error = "not a regular file", "";
   const std::uintmax_t size = fs::file_size(path, ec);
   if (!ec && size > max_bytes) {
-    std::ostringstream what;
-    what.precision(3);
-    what << "a file of " << static_cast<double>(size) / 1e6 << " MB (at most "
-         << static_cast<double>(max_bytes) / 1e6 << " MB are read)";
-    return *error = what.str(), "";
+    return *error = "a file of " + std::to_string(size) + " bytes (at most " +
+                    std::to_string(max_bytes) + " are read)",
+           "";
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) return *error = std::strerror(errno), "";

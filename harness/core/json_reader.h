@@ -62,8 +62,8 @@ inline constexpr int kMaxJsonDepth = 64;                    // nested arrays and
 inline constexpr std::uintmax_t kMaxTextBytes = 16u << 20;  // 16 MiB
 
 // A file's whole text, or "" with *error set to why not: "no such file", "a directory", "not a
-// regular file" (a device or a pipe would be read without end), "a file of 17.3 MB (at most
-// 16 MB are read)", or the system's reason. An empty file is read: it is "" with no error.
+// regular file" (a device or a pipe would be read without end), "a file of 17300000 bytes (at
+// most 16777216 are read)", or the system's reason. An empty file is read: it is "" with no error.
 std::string ReadText(const std::string& path, std::string* error,
                      std::uintmax_t max_bytes = kMaxTextBytes);
 

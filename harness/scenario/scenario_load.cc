@@ -86,7 +86,10 @@ class Loader {
       Source s{path.string(), fs::absolute(path).parent_path(), {}, "", false, false, {}};
       const int index = static_cast<int>(sources_.size());
       std::string error;
-      const std::string text = core::ReadText(path.string(), &error);
+      // scenarios are a few kilobytes; a 1 MiB bound keeps a hostile file's parse, its schema
+      // check and its copies (about 25 bytes of memory per byte of file) small
+      constexpr std::uintmax_t kMaxScenarioBytes = 1u << 20;
+      const std::string text = core::ReadText(path.string(), &error, kMaxScenarioBytes);
       if (!error.empty()) return Report(index, s, "", "a readable scenario file", error);
       Names duplicates;
       try {

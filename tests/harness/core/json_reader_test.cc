@@ -189,7 +189,7 @@ TEST(JsonReader, ReadTextRefusesDevicesAndFilesOverTheLimit) {
   std::ofstream(file) << std::string(2500, ' ');
   error.clear();
   EXPECT_EQ(ReadText(file.string(), &error, 2000), "");
-  EXPECT_EQ(error, "a file of 0.0025 MB (at most 0.002 MB are read)");
+  EXPECT_EQ(error, "a file of 2500 bytes (at most 2000 are read)");
   error.clear();
   EXPECT_EQ(ReadText(file.string(), &error, 2500).size(), 2500u);
   EXPECT_EQ(error, "");

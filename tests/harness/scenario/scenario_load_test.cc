@@ -80,6 +80,13 @@ TEST_F(LoadTest, MissingRequiredKey) {
             Lines{"s.json: /robots/0/robot: expected a robot name, got missing key"});
 }
 
+TEST_F(LoadTest, AFileOverOneMebibyteIsRefusedBeforeItIsParsed) {
+  const std::string junk(1u << 20, ' ');
+  EXPECT_EQ(Errors("big.json", R"({"name": "b", "robots": [{"robot": "solo8"}]})" + junk),
+            (Lines{"big.json: expected a readable scenario file, got a file of 1048621 bytes (at "
+                   "most 1048576 are read)"}));
+}
+
 TEST_F(LoadTest, WrongType) {
   EXPECT_EQ(
       Errors("s.json", R"({"name": "t", "robots": [{"robot": "solo8"}], "duration_s": "15"})"),
