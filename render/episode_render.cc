@@ -54,6 +54,54 @@ int VideoFrameCount(double end_time_s, double fps) {
   return std::max(1, static_cast<int>(std::floor(end_time_s * fps + 1e-9)));
 }
 
+namespace {
+
+// The terrain's tile as a mesh: only the samples off z = 0 and one cell around them, since the
+// flat border is the plane's to draw and meshing it would multiply the triangles tenfold. None
+// for a flat world.
+std::optional<TerrainMesh> MeshTile(const sim::HeightField& field) {
+  int x0 = field.nx, x1 = -1, y0 = field.ny, y1 = -1;
+  for (int iy = 0; iy < field.ny; ++iy)
+    for (int ix = 0; ix < field.nx; ++ix)
+      if (field.at(ix, iy) != 0.0) {
+        x0 = std::min(x0, ix), x1 = std::max(x1, ix);
+        y0 = std::min(y0, iy), y1 = std::max(y1, iy);
+      }
+  if (x1 < 0) return std::nullopt;
+  const double c = field.cell_m, ox = field.origin_x_m, oy = field.origin_y_m;
+  TerrainMesh mesh = MeshHeightField(field, ox + (x0 - 1) * c, ox + (x1 + 1) * c, oy + (y0 - 1) * c,
+                                     oy + (y1 + 1) * c);
+  if (mesh.indices.empty()) return std::nullopt;
+  return mesh;
+}
+
+// The robot at one sample; with `foot_radius`, a flat disc on the ground under each foot in
+// contact.
+FrameScene SceneOf(const sim::RobotModel& model, const sim::World& world,
+                   const sim::RobotState& state, const std::vector<double>* foot_radius) {
+  FrameScene fs;
+  fs.t_s = state.t_s;
+  fs.X_WR = Eigen::Isometry3d::Identity();
+  fs.X_WR.translation() = state.p_WR;
+  fs.X_WR.linear() = state.q_WR.toRotationMatrix();
+  Scene scene;
+  AddRobot(model, world.LinkPoses(), &scene);
+  for (size_t f = 0; foot_radius && f < state.foot_contact.size() && f < state.p_WF.size(); ++f) {
+    if (!state.foot_contact[f]) continue;
+    ScenePrimitive d;
+    d.kind = sim::Primitive::Kind::kCylinder;
+    d.X_WS.translation() =
+        state.p_WF[f] - Eigen::Vector3d(0, 0, f < foot_radius->size() ? (*foot_radius)[f] : 0.0);
+    d.size = Eigen::Vector3d(kMarkerRadius_m, kMarkerThickness_m, 0);
+    d.rgba = kContactRgba;
+    scene.primitives.push_back(d);
+  }
+  fs.primitives = std::move(scene.primitives);
+  return fs;
+}
+
+}  // namespace
+
 RecordedEpisode RecordEpisode(const RenderSubject& subject, double fps,
                               const std::vector<double>& stills_s, bool contacts) {
   if (!subject.model || !subject.policy)
@@ -74,50 +122,14 @@ RecordedEpisode RecordEpisode(const RenderSubject& subject, double fps,
     const sim::RobotState& state = sim.state();
     const double dt = sim.control_dt_s();
     if (!meshed) {
-      const sim::HeightField& field = world.terrain();
-      // mesh only the samples off z = 0 (the tile) and one cell around them: the flat border
-      // is the plane's to draw, and meshing it would multiply the triangles tenfold
-      int x0 = field.nx, x1 = -1, y0 = field.ny, y1 = -1;
-      for (int iy = 0; iy < field.ny; ++iy)
-        for (int ix = 0; ix < field.nx; ++ix)
-          if (field.at(ix, iy) != 0.0) {
-            x0 = std::min(x0, ix), x1 = std::max(x1, ix);
-            y0 = std::min(y0, iy), y1 = std::max(y1, iy);
-          }
-      if (x1 >= 0) {
-        const double c = field.cell_m, ox = field.origin_x_m, oy = field.origin_y_m;
-        rec.ground.terrain = MeshHeightField(field, ox + (x0 - 1) * c, ox + (x1 + 1) * c,
-                                             oy + (y0 - 1) * c, oy + (y1 + 1) * c);
-        if (rec.ground.terrain->indices.empty()) rec.ground.terrain.reset();
-      }
+      rec.ground.terrain = MeshTile(world.terrain());
       meshed = true;
     }
     const Eigen::Vector3d p = state.p_WR;
     rec.trail_W.emplace_back(p.x(), p.y(),
                              GroundHeight(world.terrain(), p.x(), p.y()) + kTrailLift_m);
-
-    FrameScene fs;
-    fs.t_s = state.t_s;
-    fs.X_WR = Eigen::Isometry3d::Identity();
-    fs.X_WR.translation() = state.p_WR;
-    fs.X_WR.linear() = state.q_WR.toRotationMatrix();
+    FrameScene fs = SceneOf(model, world, state, contacts ? &foot_radius : nullptr);
     fs.trail_samples = rec.trail_W.size();
-    Scene scene;
-    AddRobot(model, world.LinkPoses(), &scene);
-    if (contacts) {
-      // a flat disc on the ground under each foot in contact
-      for (size_t f = 0; f < state.foot_contact.size() && f < state.p_WF.size(); ++f) {
-        if (!state.foot_contact[f]) continue;
-        ScenePrimitive d;
-        d.kind = sim::Primitive::Kind::kCylinder;
-        d.X_WS.translation() =
-            state.p_WF[f] - Eigen::Vector3d(0, 0, f < foot_radius.size() ? foot_radius[f] : 0.0);
-        d.size = Eigen::Vector3d(kMarkerRadius_m, kMarkerThickness_m, 0);
-        d.rgba = kContactRgba;
-        scene.primitives.push_back(d);
-      }
-    }
-    fs.primitives = std::move(scene.primitives);
 
     // frames whose time is nearer this sample than the next (ties to this, the earlier one)
     const double reach = fs.t_s + dt / 2 + 1e-9;
