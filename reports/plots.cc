@@ -126,65 +126,66 @@ PlotResult PlotLearningCurves(const std::vector<LearningCurve>& curves, const fs
   return DrawOrThrow(f, "PlotLearningCurves", dir, base, options);
 }
 
-std::vector<PlotResult> PlotResults(const std::vector<metrics::EpisodeRecord>& records,
-                                    const ResultPlotsRequest& request, const fs::path& dir) {
+namespace {
+
+// Draws figures into one folder, keeping those that have something to show.
+struct Drawer {
+  const fs::path& dir;
+  const PlotOptions& options;
   std::vector<PlotResult> out;
-  const PlotOptions& options = request.options;
-  auto draw = [&](Figure& f, const std::string& base) {
+  void operator()(Figure& f, const std::string& base) {
     if (!f.series.empty()) out.push_back(Draw(f, dir, PlotFileName(base), options));
-  };
-
-  // survival and sweeps, per scenario
-  std::vector<std::string> scenarios;
-  for (const auto& r : records)
-    if (std::find(scenarios.begin(), scenarios.end(), r.scenario) == scenarios.end())
-      scenarios.push_back(r.scenario);
-  std::sort(scenarios.begin(), scenarios.end(), NaturalLess);
-  for (const auto& scenario : scenarios) {
-    std::vector<metrics::EpisodeRecord> mine;
-    for (const auto& r : records)
-      if (r.scenario == scenario) mine.push_back(r);
-    AggregateOptions by;
-    // Gaits apart where the scenario runs several: a trot's survival and a crawl's are not one
-    // figure's point.
-    std::set<std::string> gaits;
-    for (const auto& r : mine) gaits.insert(r.gait);
-    by.group_by = {"robot", "variant"};
-    if (gaits.size() > 1) by.group_by.push_back("gait");
-    by.group_by.push_back("condition_label");
-    for (const auto& m : request.sweep_metrics)
-      if (m != "survival")
-        if (const auto* info = metrics::FindMetric(m)) by.metrics.push_back(*info);
-    if (by.metrics.empty()) by.bootstrap.resamples = 1;  // the plots show no intervals
-    const auto rows = GroupBy(mine, by);
-    PlotOptions titled = options;
-    titled.title =
-        options.title.empty() ? scenario + ": survival (mean ± std over repeats)" : options.title;
-    Figure survival = SurvivalFigure(rows, "condition_label", titled.title);
-    draw(survival, "survival_" + scenario);
-    // A grid over several axes labels its points "yaw=-0.4 friction=0.5": the figure runs
-    // along the axis with the most values, the other axes' words joining the series names.
-    // One axis, or labels without KEY=: the first number in the label.
-    const std::vector<std::string> axes = SweptAxes(rows, "condition_label");
-    std::string label_key;
-    if (axes.size() >= 2) {
-      label_key = axes.front();
-    } else {
-      std::set<double> xs;
-      for (const auto& r : rows)
-        if (const auto x = FirstNumber(r.Key("condition_label"))) xs.insert(*x);
-      if (xs.size() < 2) continue;
-    }
-    for (const auto& m : request.sweep_metrics) {
-      SweepSpec spec;
-      spec.metric = m;
-      spec.label_key = label_key;
-      Figure sweep = SweepFigure(rows, spec, options.title.empty() ? scenario + ": " + m : "");
-      draw(sweep, "sweep_" + m + "_" + scenario);
-    }
   }
+};
 
-  // trajectory figures, per (scenario, gait, condition), first kept episode per robot/variant
+// One scenario's survival figure and, where its conditions run along a number, one sweep
+// figure per requested metric.
+void ScenarioFigures(const std::string& scenario, const std::vector<metrics::EpisodeRecord>& mine,
+                     const ResultPlotsRequest& request, Drawer& draw) {
+  const PlotOptions& options = request.options;
+  AggregateOptions by;
+  // Gaits apart where the scenario runs several: a trot's survival and a crawl's are not one
+  // figure's point.
+  std::set<std::string> gaits;
+  for (const auto& r : mine) gaits.insert(r.gait);
+  by.group_by = {"robot", "variant"};
+  if (gaits.size() > 1) by.group_by.push_back("gait");
+  by.group_by.push_back("condition_label");
+  for (const auto& m : request.sweep_metrics)
+    if (m != "survival")
+      if (const auto* info = metrics::FindMetric(m)) by.metrics.push_back(*info);
+  if (by.metrics.empty()) by.bootstrap.resamples = 1;  // the plots show no intervals
+  const auto rows = GroupBy(mine, by);
+  const std::string title =
+      options.title.empty() ? scenario + ": survival (mean ± std over repeats)" : options.title;
+  Figure survival = SurvivalFigure(rows, "condition_label", title);
+  draw(survival, "survival_" + scenario);
+  // A grid over several axes labels its points "yaw=-0.4 friction=0.5": the figure runs
+  // along the axis with the most values, the other axes' words joining the series names.
+  // One axis, or labels without KEY=: the first number in the label.
+  const std::vector<std::string> axes = SweptAxes(rows, "condition_label");
+  std::string label_key;
+  if (axes.size() >= 2) {
+    label_key = axes.front();
+  } else {
+    std::set<double> xs;
+    for (const auto& r : rows)
+      if (const auto x = FirstNumber(r.Key("condition_label"))) xs.insert(*x);
+    if (xs.size() < 2) return;
+  }
+  for (const auto& m : request.sweep_metrics) {
+    SweepSpec spec;
+    spec.metric = m;
+    spec.label_key = label_key;
+    Figure sweep = SweepFigure(rows, spec, options.title.empty() ? scenario + ": " + m : "");
+    draw(sweep, "sweep_" + m + "_" + scenario);
+  }
+}
+
+// Per (scenario, gait, condition), from the first kept trajectory of each robot and variant:
+// the yaw rate against its command, and the base paths with their fitted circles.
+void TrajectoryFigures(const std::vector<metrics::EpisodeRecord>& records,
+                       const ResultPlotsRequest& request, Drawer& draw) {
   const auto index = TrajectoryIndex(request.trajectories_dir);
   std::vector<std::string> groups;
   std::map<std::string, std::vector<TrajectorySeries>> by_group;
@@ -198,23 +199,40 @@ std::vector<PlotResult> PlotResults(const std::vector<metrics::EpisodeRecord>& r
     by_group[group].push_back({RobotVariant(r), ReadTable(it->second)});
   }
   for (const auto& group : groups) {
-    const std::string title = options.title.empty() ? group : options.title;
+    const std::string title = request.options.title.empty() ? group : request.options.title;
     Figure yaw = YawRateFigure(by_group[group], title + ": commanded vs actual yaw rate");
     draw(yaw, "yaw_rate_" + group);
     Figure path = BasePathFigure(by_group[group], request.steady_start_s,
                                  title + ": base paths and fitted circles");
     draw(path, "base_path_" + group);
   }
+}
 
-  // learning curves
+}  // namespace
+
+std::vector<PlotResult> PlotResults(const std::vector<metrics::EpisodeRecord>& records,
+                                    const ResultPlotsRequest& request, const fs::path& dir) {
+  Drawer draw{dir, request.options, {}};
+  std::vector<std::string> scenarios;
+  for (const auto& r : records)
+    if (std::find(scenarios.begin(), scenarios.end(), r.scenario) == scenarios.end())
+      scenarios.push_back(r.scenario);
+  std::sort(scenarios.begin(), scenarios.end(), NaturalLess);
+  for (const auto& scenario : scenarios) {
+    std::vector<metrics::EpisodeRecord> mine;
+    for (const auto& r : records)
+      if (r.scenario == scenario) mine.push_back(r);
+    ScenarioFigures(scenario, mine, request, draw);
+  }
+  TrajectoryFigures(records, request, draw);
   std::vector<LearningCurve> curves;
   for (const auto& [label, file] : request.learning_curves)
     if (fs::exists(file)) curves.push_back({label, ReadTable(file)});
   if (!curves.empty()) {
-    Figure f = LearningFigure(curves, options.title);
+    Figure f = LearningFigure(curves, request.options.title);
     draw(f, "learning_curves");
   }
-  return out;
+  return draw.out;
 }
 
 std::string PlotFileName(const std::string& text) {
