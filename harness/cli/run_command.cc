@@ -114,6 +114,59 @@ int ReportErrorEpisodes(const std::vector<metrics::EpisodeRecord>& records,
   return kExitFailed;
 }
 
+// What the planned scenarios say about the outputs: provenance, formats, grouping, looks.
+struct RunOutputs {
+  reports::RunContext context;
+  std::vector<std::string> formats;
+  std::vector<std::string> group_by;
+  std::map<std::string, scenario::RenderSection> looks;  // per scenario name
+};
+
+RunOutputs OutputsOf(const run::Plan& plan, const RunCliOptions& o,
+                     const std::vector<std::string>& argv) {
+  RunOutputs r;
+  r.context = reports::CollectProvenance(SOLOBENCH_SOURCE_DIR, argv);
+  for (const run::PlannedScenario& planned : plan.scenarios) {
+    const scenario::LoadedScenario& loaded = planned.loaded;
+    const scenario::OutputSpec& outputs = loaded.spec.outputs;
+    r.context.scenarios.push_back({loaded.spec.name, planned.hash, outputs.summary_metrics,
+                                   outputs.paper_table.table, outputs.paper_table.terrain});
+    r.looks[loaded.spec.name] = loaded.spec.render;
+    r.context.seeds.push_back(loaded.spec.seed);
+    for (const auto& f : outputs.formats) r.formats.push_back(reports::CanonicalFormat(f));
+    if (r.group_by.empty()) {
+      if (o.files.size() > 1) r.group_by.push_back("scenario");
+      for (const auto k : loaded.spec.outputs.group_by) {
+        const std::string key = scenario::GroupKeyNames()[static_cast<size_t>(k)];
+        r.group_by.push_back(key == "condition" ? "condition_label" : key);
+      }
+    }
+  }
+  if (!o.formats.empty()) r.formats = reports::ParseFormats(o.formats);
+  return r;
+}
+
+// The episodes on every worker, Ctrl-C handled; a run that throws marks itself failed (its
+// stored rows stay, and --resume and the reports know), then rethrows.
+run::RunSummary RunEpisodes(const run::Plan& plan, run::ResultStore& store, int64_t run_id,
+                            const run::RunOptions& ro) {
+  std::signal(SIGINT, OnSigint);
+  run::RunSummary summary;
+  try {
+    summary = run::RunJobs(plan.jobs, plan.resources, store, run_id, ro);
+  } catch (...) {
+    try {
+      store.EndRun(run_id, "failed");
+    } catch (const std::exception&) {  // the store itself may be what failed
+    }
+    throw;
+  }
+  std::signal(SIGINT, SIG_DFL);
+  store.EndRun(run_id, summary.interrupted ? "interrupted" : "complete");
+  if (summary.skipped) std::cerr << summary.skipped << " episodes were already stored\n";
+  return summary;
+}
+
 int Run(const RunCliOptions& o, const GlobalOptions& global, const std::vector<std::string>& argv) {
   run::PlanOptions plan_options;
   plan_options.sets = o.sets;
@@ -125,30 +178,9 @@ int Run(const RunCliOptions& o, const GlobalOptions& global, const std::vector<s
   const run::Plan plan = run::MakePlan({o.files.begin(), o.files.end()}, plan_options);
   run::ThrowIfProblems(plan);
   const std::vector<run::EpisodeJob>& jobs = plan.jobs;
-  const run::RunResources& resources = plan.resources;
-  reports::RunContext context = reports::CollectProvenance(SOLOBENCH_SOURCE_DIR, argv);
-  std::vector<std::string> formats;
-  std::vector<std::string> group_by;
-  std::map<std::string, scenario::RenderSection> looks;  // per scenario name
-  for (const run::PlannedScenario& planned : plan.scenarios) {
-    const scenario::LoadedScenario& loaded = planned.loaded;
-    const scenario::OutputSpec& outputs = loaded.spec.outputs;
-    context.scenarios.push_back({loaded.spec.name, planned.hash, outputs.summary_metrics,
-                                 outputs.paper_table.table, outputs.paper_table.terrain});
-    looks[loaded.spec.name] = loaded.spec.render;
-    context.seeds.push_back(loaded.spec.seed);
-    for (const auto& f : outputs.formats) formats.push_back(reports::CanonicalFormat(f));
-    if (group_by.empty()) {
-      if (o.files.size() > 1) group_by.push_back("scenario");
-      for (const auto k : loaded.spec.outputs.group_by) {
-        const std::string key = scenario::GroupKeyNames()[static_cast<size_t>(k)];
-        group_by.push_back(key == "condition" ? "condition_label" : key);
-      }
-    }
-  }
-  if (!o.formats.empty()) formats = reports::ParseFormats(o.formats);
+  const RunOutputs outputs = OutputsOf(plan, o, argv);
   const std::filesystem::path dir =
-      o.out.empty() ? std::filesystem::path("results") / context.scenarios.front().name
+      o.out.empty() ? std::filesystem::path("results") / outputs.context.scenarios.front().name
                     : std::filesystem::path(o.out);
   const auto db = dir / "results.sqlite";
   if (std::filesystem::exists(db) && !o.resume)
@@ -157,8 +189,8 @@ int Run(const RunCliOptions& o, const GlobalOptions& global, const std::vector<s
   core::CreateDirectories(dir);
 
   run::ResultStore store(db);
-  const int64_t run_id =
-      store.BeginRun(context.command_line, reports::ToJson(context).dump(), jobs.size());
+  const int64_t run_id = store.BeginRun(outputs.context.command_line,
+                                        reports::ToJson(outputs.context).dump(), jobs.size());
   run::RunOptions ro;
   ro.threads = o.threads > 0 ? o.threads : static_cast<int>(std::thread::hardware_concurrency());
   ro.cancel = &g_interrupted;
@@ -168,21 +200,7 @@ int Run(const RunCliOptions& o, const GlobalOptions& global, const std::vector<s
   ro.trajectory_dir = dir / "trajectories";
   std::cerr << "solobench run: " << jobs.size() << " episodes on " << ro.threads << " threads -> "
             << db.string() << "\n";
-  std::signal(SIGINT, OnSigint);
-  run::RunSummary summary;
-  try {
-    summary = run::RunJobs(jobs, resources, store, run_id, ro);
-  } catch (...) {
-    // the stored rows stay; the run says it failed, so --resume and reports know
-    try {
-      store.EndRun(run_id, "failed");
-    } catch (const std::exception&) {  // the store itself may be what failed
-    }
-    throw;
-  }
-  std::signal(SIGINT, SIG_DFL);
-  store.EndRun(run_id, summary.interrupted ? "interrupted" : "complete");
-  if (summary.skipped) std::cerr << summary.skipped << " episodes were already stored\n";
+  const run::RunSummary summary = RunEpisodes(plan, store, run_id, ro);
 
   // reports cover this run's jobs: everything stored for them, resumed ones included
   std::set<std::string> mine;
@@ -191,15 +209,16 @@ int Run(const RunCliOptions& o, const GlobalOptions& global, const std::vector<s
   for (auto& r : store.Records())
     if (mine.count(r.job_hash)) records.push_back(std::move(r));
   WriteTrajectoryIndex(records, ro.trajectory_dir);
-  if (o.render > 0 || o.render_failed) RenderChosen(jobs, records, resources, o, looks, dir);
+  if (o.render > 0 || o.render_failed)
+    RenderChosen(jobs, records, plan.resources, o, outputs.looks, dir);
   run::OutputRequest req;
   req.dir = dir;
-  req.formats = formats;
-  req.group_by = group_by;
+  req.formats = outputs.formats;
+  req.group_by = outputs.group_by;
   req.run_provenance = store.RunProvenance();
   req.robots_dir = global.robots_dir;
   req.planned_episodes = jobs.size();
-  const auto written = run::WriteOutputs(records, context, req, std::cout);
+  const auto written = run::WriteOutputs(records, outputs.context, req, std::cout);
   std::cerr << "wrote";
   for (const auto& p : written) std::cerr << " " << p.filename().string();
   std::cerr << " in " << dir.string() << "\n";
