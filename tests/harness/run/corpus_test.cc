@@ -1,6 +1,9 @@
-// The malformed-scenario corpus: every corpus/NAME.json fails to load with exactly the lines
-// of corpus/NAME.expected (file names relative to corpus/). To review a deliberate change of
-// wording, run with SOLOBENCH_UPDATE_CORPUS=1 and read the diff of the .expected files.
+// The malformed-input corpus (tests/harness/scenario/corpus): every NAME.json is refused by the
+// planning pass, the one `validate` and `run` share, with exactly the lines of NAME.expected
+// (paths relative to corpus/, the source tree's as <src>/). It covers the scenario schema and
+// rules, the files a scenario refers to (policy files, manifests, control rates) and broken
+// robots (corpus/robots: the shipped ones linked, and broken copies of solo8). To review a
+// deliberate change of wording, run with SOLOBENCH_UPDATE_CORPUS=1 and read the diff.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -8,16 +11,16 @@
 #include <fstream>
 #include <sstream>
 
-#include "harness/scenario/scenario_load.h"
+#include "harness/run/plan.h"
 
-namespace solobench::scenario {
+namespace solobench::run {
 namespace {
 
 namespace fs = std::filesystem;
 
 const fs::path kCorpus = fs::path(SOLOBENCH_SOURCE_DIR) / "tests/harness/scenario/corpus";
 
-std::string Read(const fs::path& file) {
+std::string ReadCorpusFile(const fs::path& file) {
   std::ifstream in(file);
   std::stringstream text;
   text << in.rdbuf();
@@ -25,13 +28,16 @@ std::string Read(const fs::path& file) {
 }
 
 std::string Actual(const fs::path& file) {
-  LoadOptions options;
-  options.robots_dir = fs::path(SOLOBENCH_SOURCE_DIR) / "robots";
+  PlanOptions options;
+  options.robots_dir = kCorpus / "robots";
   std::string text;
-  for (std::string line : CheckScenarioFile(file, options)) {
-    const std::string prefix = kCorpus.string() + "/";
-    for (size_t at = line.find(prefix); at != std::string::npos; at = line.find(prefix))
-      line.erase(at, prefix.size());
+  for (std::string line : MakePlan({file}, options).problems) {
+    for (const auto& [prefix, by] :
+         {std::pair<std::string, std::string>{kCorpus.string() + "/", ""},
+          {std::string(SOLOBENCH_SOURCE_DIR) + "/", "<src>/"}}) {
+      for (size_t at = line.find(prefix); at != std::string::npos; at = line.find(prefix, at))
+        line.replace(at, prefix.size(), by), at += by.size();
+    }
     text += line + "\n";
   }
   return text;
@@ -52,7 +58,7 @@ TEST(CorpusTest, EveryMalformedFileGivesItsExpectedLines) {
       continue;
     }
     ASSERT_TRUE(fs::exists(expected_file)) << "no " << expected_file.filename();
-    EXPECT_EQ(actual, Read(expected_file));
+    EXPECT_EQ(actual, ReadCorpusFile(expected_file));
   }
   EXPECT_GE(files, 150);
 }
@@ -66,4 +72,4 @@ TEST(CorpusTest, EveryExpectedFileHasItsScenario) {
 }
 
 }  // namespace
-}  // namespace solobench::scenario
+}  // namespace solobench::run
