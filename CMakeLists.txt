@@ -23,6 +23,24 @@ if(SOLOBENCH_WERROR)
   add_compile_options(-Werror)
 endif()
 
+# Sanitizers for every target, compile and link alike (scripts/sanitize, docs/testing.md): a
+# list such as "address,undefined" (commas or semicolons), empty for none. Frame pointers keep
+# the reports' stacks whole, and -fno-sanitize-recover=all makes every finding end the test
+# with a failure instead of a line in its log that nobody reads.
+set(SOLOBENCH_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address,undefined")
+if(SOLOBENCH_SANITIZE)
+  string(REPLACE ";" "," solobench_sanitizers "${SOLOBENCH_SANITIZE}")
+  set(solobench_sanitize_flags -fsanitize=${solobench_sanitizers} -fno-omit-frame-pointer
+                               -fno-sanitize-recover=all)
+  add_compile_options(${solobench_sanitize_flags})
+  add_link_options(${solobench_sanitize_flags})
+  # ASan's instrumentation hides from GCC 12's flow analysis that libstdc++'s <regex> sets the
+  # std::function it moves, so -Wmaybe-uninitialized fires inside the standard library headers.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
+endif()
+
 include(cmake/Dependencies.cmake)
 
 # Precompiled headers: nlohmann/json, Eigen and (in tests) GoogleTest reach nearly every
