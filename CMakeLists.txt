@@ -23,11 +23,26 @@ if(SOLOBENCH_WERROR)
   add_compile_options(-Werror)
 endif()
 
+# libFuzzer targets (tests/fuzz, scripts/fuzz): clang only. Every library gets libFuzzer's
+# coverage instrumentation (fuzzer-no-link) and, unless SOLOBENCH_SANITIZE says otherwise,
+# AddressSanitizer and UBSan, so that a bad read, a leak or undefined behaviour is a crash the
+# fuzzer reports and keeps; the fuzz targets alone link libFuzzer's main.
+set(SOLOBENCH_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address,undefined")
+option(SOLOBENCH_FUZZ "Build the libFuzzer targets of tests/fuzz (clang)" OFF)
+if(SOLOBENCH_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SOLOBENCH_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++-14")
+  endif()
+  if(NOT SOLOBENCH_SANITIZE)
+    set(SOLOBENCH_SANITIZE "address,undefined")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 # Sanitizers for every target, compile and link alike (scripts/sanitize, docs/testing.md): a
 # list such as "address,undefined" (commas or semicolons), empty for none. Frame pointers keep
 # the reports' stacks whole, and -fno-sanitize-recover=all makes every finding end the test
 # with a failure instead of a line in its log that nobody reads.
-set(SOLOBENCH_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address,undefined")
 if(SOLOBENCH_SANITIZE)
   string(REPLACE ";" "," solobench_sanitizers "${SOLOBENCH_SANITIZE}")
   set(solobench_sanitize_flags -fsanitize=${solobench_sanitizers} -fno-omit-frame-pointer

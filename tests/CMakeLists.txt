@@ -47,3 +47,6 @@ solobench_test_folder(metrics_tests metrics solobench_metrics)
 solobench_test_folder(reports_tests reports solobench_reports)
 solobench_test_folder(render_tests render solobench_render solobench_policy)
 solobench_test_folder(e2e_tests e2e solobench_run)
+
+# the fuzz targets, and their replay of seeds and regressions in every build
+add_subdirectory(fuzz)
