@@ -155,6 +155,18 @@ ResultStore::ResultStore(const std::filesystem::path& path, Mode mode) : path_(p
       throw core::WriteError(path.string() + ": cannot write (" + msg + ")");
     throw std::runtime_error(path.string() + ": cannot open result store: " + msg);
   }
+  // A constructor that throws runs no destructor, so a failure from here on (a file that is not
+  // a store, a reader early while a writer sets the schema up) closes the connection itself.
+  try {
+    SetUp(mode, existed);
+  } catch (...) {
+    sqlite3_close(db_);
+    db_ = nullptr;
+    throw;
+  }
+}
+
+void ResultStore::SetUp(Mode mode, bool existed) {
   sqlite3_busy_timeout(db_, 10000);
   if (mode == Mode::kReadOnly && !CanRead()) {
     // A reader of a WAL file makes its shared-memory file beside it, which a full disk or a
@@ -162,18 +174,10 @@ ResultStore::ResultStore(const std::filesystem::path& path, Mode mode) : path_(p
     // where no file can be made).
     sqlite3_close(db_);
     db_ = nullptr;
-    sqlite3_open_v2(("file:" + UriPath(path) + "?immutable=1").c_str(), &db_,
+    sqlite3_open_v2(("file:" + UriPath(path_) + "?immutable=1").c_str(), &db_,
                     SQLITE_OPEN_READONLY | SQLITE_OPEN_URI, nullptr);
   }
-  if (existed) {
-    try {
-      CheckIsStore();
-    } catch (...) {
-      sqlite3_close(db_);
-      db_ = nullptr;
-      throw;
-    }
-  }
+  if (existed) CheckIsStore();
   if (mode == Mode::kReadWrite) {
     Exec("PRAGMA journal_mode=WAL");
     Exec("PRAGMA synchronous=NORMAL");
@@ -193,7 +197,6 @@ ResultStore::ResultStore(const std::filesystem::path& path, Mode mode) : path_(p
       Exec("COMMIT");
     } catch (...) {
       sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
-      sqlite3_close(db_);
       throw;
     }
   }

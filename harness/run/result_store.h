@@ -44,6 +44,8 @@ class ResultStore {
   const std::filesystem::path& path() const { return path_; }
 
  private:
+  // What the constructor does once the file is open; it closes the file when this throws.
+  void SetUp(Mode mode, bool existed);
   void Exec(const std::string& sql) const;
   // Throws unless the open file is one this class made: an empty, foreign or corrupt file given
   // to --resume or report is refused, never written into or started over.

@@ -1,6 +1,7 @@
 #include "harness/run/result_store.h"
 
 #include <gtest/gtest.h>
+#include <sqlite3.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -73,6 +74,18 @@ TEST(ResultStore, UnopenableFileNamesThePath) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent/dir/results.sqlite"), std::string::npos);
   }
+}
+
+// A reader that comes while a writer is still setting the file up sees a database without
+// tables; it is refused, and (checked under scripts/sanitize) its connection closed.
+TEST(ResultStore, AReaderOfAFileWithoutTablesIsRefusedAndLeaksNothing) {
+  const auto path = StoreDb("no_tables.sqlite");
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
+  ASSERT_EQ(sqlite3_exec(db, "PRAGMA user_version = 1", nullptr, nullptr, nullptr), SQLITE_OK);
+  sqlite3_close(db);
+  ASSERT_GT(std::filesystem::file_size(path), 0u);
+  EXPECT_THROW(ResultStore(path, ResultStore::Mode::kReadOnly), std::runtime_error);
 }
 
 }  // namespace
