@@ -227,7 +227,9 @@ bool JsonReader::Object(const Json& v, const std::string& ptr, const std::vector
   Names keys;
   for (const auto& f : fields) keys.push_back(f.key);
   for (const auto& [key, value] : v.items()) {
-    auto f = std::find_if(fields.begin(), fields.end(), [&](auto& f) { return f.key == key; });
+    // named in the capture: clang before 16 cannot capture a structured binding
+    auto f = std::find_if(fields.begin(), fields.end(),
+                          [&name = key](auto& f) { return f.key == name; });
     if (f == fields.end()) {
       Error(Pointer(ptr, key), "one of the keys " + Join(keys, ", "), "unknown key " + Quote(key));
     } else {
