@@ -3,7 +3,7 @@
 #include "harness/policy/onnx_graph.h"
 
 #include <Eigen/Core>
-#include <cstring>
+#include <algorithm>
 #include <vector>
 
 namespace solobench::policy::onnx_graph {
@@ -138,7 +138,8 @@ void Exec(const OnnxModel::Step& s, const std::vector<Eigen::VectorXd>& slots,
       double* y = out;
       for (int64_t o = 0; o < s.outer; ++o) {
         for (size_t i = 0; i < s.chunk.size(); ++i) {
-          std::memcpy(y, in(static_cast<int>(i)) + o * s.chunk[i], s.chunk[i] * sizeof(double));
+          // copy_n: an input of no values has no buffer, and memcpy from null is undefined
+          std::copy_n(in(static_cast<int>(i)) + o * s.chunk[i], s.chunk[i], y);
           y += s.chunk[i];
         }
       }

@@ -7,7 +7,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstring>
 #include <fstream>
 #include <stdexcept>
 #include <string>
@@ -49,11 +48,12 @@ OnnxModel::Workspace OnnxModel::NewWorkspace() const {
 }
 
 void OnnxModel::Evaluate(Workspace& ws, const double* obs, double* actions) const {
-  std::memcpy(ws.slots[0].data(), obs, input_width_ * sizeof(double));
+  // copy_n, not memcpy: a tensor of no values has no buffer, and memcpy from null is undefined
+  std::copy_n(obs, input_width_, ws.slots[0].data());
   for (const Step& s : steps_) onnx_graph::Exec(s, ws.slots, constants_, ws.slots[s.out].data());
   const double* out =
       output_slot_ >= 0 ? ws.slots[output_slot_].data() : constants_[output_constant_].data();
-  std::memcpy(actions, out, output_width_ * sizeof(double));
+  std::copy_n(out, output_width_, actions);
 }
 
 void OnnxModel::Evaluate(Workspace& ws, const Eigen::VectorXd& obs,

@@ -5,6 +5,7 @@
 
 #include <onnx/onnx_pb.h>
 
+#include <cmath>
 #include <cstring>
 #include <sstream>
 #include <string>
@@ -59,30 +60,53 @@ void OnnxPlanner::Plan(const onnx::ModelProto& model, int input_width) {
 }
 
 int OnnxPlanner::AddConstant(Eigen::VectorXd data) {
+  Hold(data.size());
   m_.constants_.push_back(std::move(data));
   return static_cast<int>(m_.constants_.size()) - 1;
 }
 
 int OnnxPlanner::AddSlot(int64_t size) {
+  Hold(size);
   m_.slot_sizes_.push_back(static_cast<int>(size));
   return static_cast<int>(m_.slot_sizes_.size()) - 1;
+}
+
+int64_t OnnxPlanner::Elements(const Shape& s, const std::string& who) const {
+  int64_t n = 1;
+  for (int64_t d : s) {
+    if (d < 0) Fail(who + ": negative dimension in " + ShapeText(s));
+    // d <= kMaxValues and n <= kMaxValues, so the product cannot overflow
+    if (d > kMaxValues || (n *= d) > kMaxValues)
+      Fail(who + ": shape " + ShapeText(s) + " holds more than " + std::to_string(kMaxValues) +
+           " values");
+  }
+  return n;
+}
+
+void OnnxPlanner::Hold(int64_t values) {
+  if ((held_values_ += values) > kMaxValues)
+    Fail("the model's tensors hold more than " + std::to_string(kMaxValues) + " values in all");
+}
+
+int64_t OnnxPlanner::Whole(double v, const std::string& who, const std::string& what) const {
+  // beyond 2^53 a double holds no odd numbers; and NaN or a huge value has no int64_t
+  if (!(std::abs(v) <= 9007199254740992.0) || v != std::trunc(v))
+    Fail(who + ": " + what + " " + Num(v) + " is not a whole number");
+  return static_cast<int64_t>(v);
 }
 
 Eigen::VectorXd OnnxPlanner::ReadTensor(const onnx::TensorProto& t, const std::string& what) const {
   if (t.data_location() == onnx::TensorProto::EXTERNAL)
     Fail(what + ": external tensor data is not supported");
-  int64_t n = 1;
-  for (int64_t d : t.dims()) {
-    if (d < 0) Fail(what + ": negative dimension");
-    n *= d;
-  }
-  Eigen::VectorXd out(n);
+  const int64_t n = Elements(Shape(t.dims().begin(), t.dims().end()), what);
+  Eigen::VectorXd out;  // sized once the data is known to fill it
   const std::string& raw = t.raw_data();
   auto from_raw = [&](auto sample) {
     using T = decltype(sample);
     if (raw.size() != static_cast<size_t>(n) * sizeof(T))
       Fail(what + ": raw_data holds " + std::to_string(raw.size()) + " bytes, its dims " + "need " +
            std::to_string(n * sizeof(T)));
+    out.resize(n);
     for (int64_t i = 0; i < n; ++i) {
       T x;
       std::memcpy(&x, raw.data() + i * sizeof(T), sizeof(T));
@@ -93,6 +117,7 @@ Eigen::VectorXd OnnxPlanner::ReadTensor(const onnx::TensorProto& t, const std::s
     if (field.size() != n)
       Fail(what + ": holds " + std::to_string(field.size()) + " values, its dims need " +
            std::to_string(n));
+    out.resize(n);
     for (int64_t i = 0; i < n; ++i) out[i] = static_cast<double>(field.Get(i));
   };
   const bool has_raw = t.has_raw_data();
@@ -139,6 +164,9 @@ void OnnxPlanner::Input(const onnx::GraphProto& g, int input_width) {
          ShapeText(shape));
   if (shape.size() == 2) shape[0] = 1;
   int64_t& width = shape.back();
+  if (width > kMaxValues)
+    Fail("input '" + in.name() + "': width " + std::to_string(width) + " is more than " +
+         std::to_string(kMaxValues) + " values");
   if (width < 0) {
     if (input_width <= 0) Fail("input '" + in.name() + "': width is symbolic and not given");
     width = input_width;
@@ -196,7 +224,7 @@ std::vector<int64_t> OnnxPlanner::Axes(const NodeContext& c, int64_t rank, bool 
   std::vector<int64_t> axes;
   if (from_input) {
     if (c.in.size() > 1 && c.in[1]) {
-      for (double a : ConstIn(c, 1, "axes")) axes.push_back(static_cast<int64_t>(a));
+      for (double a : ConstIn(c, 1, "axes")) axes.push_back(Whole(a, c.who, "axis"));
     }
   } else if (const auto* a = Attr(c, "axes")) {
     axes.assign(a->ints().begin(), a->ints().end());
@@ -212,7 +240,12 @@ std::vector<int64_t> OnnxPlanner::Axes(const NodeContext& c, int64_t rank, bool 
 
 void OnnxPlanner::Emit(const NodeContext& c, OnnxModel::Step step, const Shape& shape,
                        const std::string& detail) {
-  step.size = static_cast<int>(NumElements(shape));
+  step.size = static_cast<int>(Elements(shape, c.who));
+  // a product reads k values per output value; everything else about one
+  const int64_t work = step.kind == onnx_graph::Kind::kMatMul ? step.size * step.k : step.size;
+  if ((work_ += work) > kMaxWork)
+    Fail(c.who + ": the model needs more than " + std::to_string(kMaxWork) +
+         " multiply-adds per evaluation");
   bool all_constant = true;
   for (const Value* v : c.in) {
     if (v) {
@@ -243,7 +276,7 @@ void OnnxPlanner::Bind(const NodeContext& c, const Value& v, const std::string& 
 }
 
 void OnnxPlanner::Alias(const NodeContext& c, const Value& from, const Shape& shape) {
-  if (NumElements(shape) != NumElements(from.shape))
+  if (Elements(shape, c.who) != NumElements(from.shape))
     Fail(c.who + ": cannot reshape " + ShapeText(from.shape) + " to " + ShapeText(shape));
   Value v = from;
   v.shape = shape;

@@ -49,6 +49,15 @@ struct Value {
 
 }  // namespace onnx_graph
 
+// What one model may ask of the loader, so that a file of a few kilobytes cannot make it allocate
+// or compute without end (two constants of 4096 values broadcast to 16 M): every shape at most
+// kMaxValues values, all tensors together (initializers, folded constants, runtime slots,
+// broadcast indexes) at most kMaxValues, and the steps, folded ones included, at most kMaxWork
+// multiply-adds in all. A legged_gym actor (33 -> 128 -> 128 -> 128 -> 9) holds 38 k values and
+// does 38 k multiply-adds; a policy a thousand times that size still fits.
+inline constexpr int64_t kMaxValues = int64_t{1} << 23;  // 8 M values, 64 MiB as doubles
+inline constexpr int64_t kMaxWork = int64_t{1} << 26;    // 67 M multiply-adds
+
 // Turns the graph into steps; one per Load.
 class OnnxPlanner {
  public:
@@ -63,6 +72,13 @@ class OnnxPlanner {
  private:
   int AddConstant(Eigen::VectorXd data);
   int AddSlot(int64_t size);
+  // The values of a tensor of shape `s`; fails, naming `who`, for a negative dimension or more
+  // than kMaxValues values (before the product can overflow).
+  int64_t Elements(const onnx_graph::Shape& s, const std::string& who) const;
+  // Counts `values` more against kMaxValues for the whole model.
+  void Hold(int64_t values);
+  // A constant's value that must be a whole number (an axis, a dimension), as an integer.
+  int64_t Whole(double v, const std::string& who, const std::string& what) const;
   Eigen::VectorXd ReadTensor(const onnx::TensorProto& t, const std::string& what) const;
   void Input(const onnx::GraphProto& g, int input_width);
   const onnx_graph::Value& Get(const std::string& name, const std::string& who) const;
@@ -115,6 +131,8 @@ class OnnxPlanner {
   OnnxModel& m_;
   std::string file_;
   std::map<std::string, onnx_graph::Value> values_;
+  int64_t held_values_ = 0;  // against kMaxValues
+  int64_t work_ = 0;         // against kMaxWork
 };
 
 }  // namespace solobench::policy

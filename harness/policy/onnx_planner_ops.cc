@@ -110,7 +110,7 @@ void OnnxPlanner::BinaryStep(const NodeContext& c, BinaryOp op, const std::strin
   OnnxModel::Step s;
   s.kind = Kind::kBinary;
   s.binary = op;
-  const int64_t na = NumElements(sa), nb = NumElements(sb), n = NumElements(out);
+  const int64_t na = NumElements(sa), nb = NumElements(sb), n = Elements(out, c.who);
   if (na == n && nb == n) {
     s.broadcast = Broadcast::kSame;
   } else if (na == 1 && nb == n) {
@@ -122,6 +122,7 @@ void OnnxPlanner::BinaryStep(const NodeContext& c, BinaryOp op, const std::strin
   } else {
     // general case: element index of each operand per output element
     s.broadcast = Broadcast::kIndexed;
+    Hold(n);  // the two index arrays, as much memory as n values
     s.index_a.resize(n);
     s.index_b.resize(n);
     std::vector<int64_t> idx(rank, 0);
@@ -216,9 +217,8 @@ void OnnxPlanner::Reshape(const NodeContext& c) {
   const bool allow_zero = IntAttr(c, "allowzero", 0) != 0;
   Shape shape;
   int infer = -1;
-  int64_t known = 1;
   for (int i = 0; i < target.size(); ++i) {
-    int64_t d = static_cast<int64_t>(target[i]);
+    int64_t d = Whole(target[i], c.who, "shape value");
     if (d == 0 && !allow_zero) {
       if (i >= static_cast<int>(x.shape.size())) Fail(c.who + ": 0 copies a missing dimension");
       d = x.shape[i];
@@ -228,11 +228,12 @@ void OnnxPlanner::Reshape(const NodeContext& c) {
       infer = i;
     } else if (d < 0) {
       Fail(c.who + ": negative dimension " + std::to_string(d));
-    } else {
-      known *= d;
     }
     shape.push_back(d);
   }
+  Shape given = shape;  // the dimensions given, the one to infer as 1
+  if (infer >= 0) given[infer] = 1;
+  const int64_t known = Elements(given, c.who);
   if (infer >= 0) shape[infer] = known ? NumElements(x.shape) / known : 0;
   Alias(c, x, shape);
 }

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -89,6 +90,64 @@ TEST(OnnxPlanner, NodesWithOnlyConstantInputsAreFolded) {
   Vec want(3);
   for (int i = 0; i < 3; ++i) want[i] = x[i] + std::max(a[i] * b[i], 0.0);
   ExpectNear(y, want);
+}
+
+// Dims that ask for more values than the bound are refused before anything is allocated or
+// multiplied, even where their product overflows int64_t.
+TEST(OnnxPlanner, TensorsOfTooManyValuesAreRefusedBeforeTheyAreAllocated) {
+  for (const std::vector<int64_t>& dims :
+       {std::vector<int64_t>{int64_t{1} << 40}, {int64_t{1} << 32, int64_t{1} << 32, 8}}) {
+    OnnxBuilder m;
+    m.Input("obs", {1, 4}).Output("actions").Init("W", dims, {}, Storage::kFloatData);
+    m.Node("Add", {"obs", "W"}, "actions");
+    const std::string e = ErrorOf(m.Write("huge.onnx"));
+    EXPECT_NE(e.find("initializer 'W': shape [" + std::to_string(dims[0])), std::string::npos) << e;
+    EXPECT_NE(e.find("holds more than 8388608 values"), std::string::npos) << e;
+  }
+}
+
+// A few kilobytes of constants can broadcast to more values, or multiply to more work, than a
+// policy needs; both are load errors naming the node.
+TEST(OnnxPlanner, BroadcastsAndProductsBeyondTheBoundsAreRefused) {
+  OnnxBuilder wide;
+  wide.Input("obs", {1, 4}).Output("actions");
+  wide.Init("a", {4096, 1}, std::vector<double>(4096, 0.5));
+  wide.Init("b", {1, 4096}, std::vector<double>(4096, 0.25));
+  wide.Node("Add", {"a", "b"}, "ab", "outer");
+  wide.Node("Add", {"obs", "ab"}, "actions");
+  const std::string e = ErrorOf(wide.Write("wide.onnx"));
+  EXPECT_NE(e.find("node 'outer' (Add): shape [4096, 4096] holds more than"), std::string::npos)
+      << e;
+
+  OnnxBuilder work;
+  work.Input("obs", {1, 4}).Output("actions");
+  work.Init("a", {1024, 1}, std::vector<double>(1024, 0.5));
+  work.Init("b", {1, 1024}, std::vector<double>(1024, 0.25));
+  work.Node("Add", {"a", "b"}, "ab");  // 1024 x 1024 values: within the bound
+  work.Node("MatMul", {"ab", "ab"}, "square", "square");
+  work.Node("Add", {"obs", "square"}, "actions");
+  const std::string e2 = ErrorOf(work.Write("work.onnx"));
+  EXPECT_NE(e2.find("node 'square' (MatMul): the model needs more than 67108864 multiply-adds"),
+            std::string::npos)
+      << e2;
+}
+
+TEST(OnnxPlanner, AShapeThatIsNotWholeNumbersIsRefused) {
+  OnnxBuilder m;
+  m.Input("obs", {1, 4}).Output("actions");
+  m.Init("shape", {2}, {std::nan(""), 4}, Storage::kDoubleData);
+  m.Node("Reshape", {"obs", "shape"}, "actions", "r");
+  const std::string e = ErrorOf(m.Write("nan_shape.onnx"));
+  EXPECT_NE(e.find("node 'r' (Reshape): shape value nan is not a whole number"), std::string::npos)
+      << e;
+}
+
+// A tensor of no values has no buffer; evaluating a model whose output is one copies nothing.
+TEST(OnnxPlanner, AnEmptyOutputEvaluatesToNoValues) {
+  OnnxBuilder m;
+  m.Input("obs", {1, 4}).Output("actions").Init("none", {0}, {}, Storage::kFloatData);
+  m.Node("Identity", {"none"}, "actions");
+  EXPECT_EQ(Eval(m.Write("empty.onnx"), Vec::Zero(4)).size(), 0);
 }
 
 }  // namespace
