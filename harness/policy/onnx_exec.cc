@@ -1,7 +1,7 @@
 // Evaluation of one planned step (see onnx_graph.h): Eigen maps over the slot and constant
 // buffers, so that a step reads and writes in place.
 #include <Eigen/Core>
-#include <cstring>
+#include <algorithm>
 #include <functional>
 #include <vector>
 
@@ -108,7 +108,8 @@ void Exec(const Step& s, const std::vector<Eigen::VectorXd>& slots,
       double* y = out;
       for (int64_t o = 0; o < s.outer; ++o) {
         for (size_t i = 0; i < s.chunk.size(); ++i) {
-          std::memcpy(y, in(static_cast<int>(i)) + o * s.chunk[i], s.chunk[i] * sizeof(double));
+          // copy_n: an input of no values has no buffer, and memcpy from null is undefined
+          std::copy_n(in(static_cast<int>(i)) + o * s.chunk[i], s.chunk[i], y);
           y += s.chunk[i];
         }
       }
