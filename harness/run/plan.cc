@@ -1,5 +1,6 @@
 #include "harness/run/plan.h"
 
+#include <algorithm>
 #include <set>
 #include <sstream>
 
@@ -40,7 +41,7 @@ class ScenarioPlanner {
       lines_ = e.lines();
       return;
     }
-    if (!LoadModels(s.loaded.spec) || !LoadPolicies(s)) return;
+    if (!CountFits(s) || !LoadModels(s.loaded.spec) || !LoadPolicies(s)) return;
     s.hash = ScenarioHash(s.loaded.spec);
     std::vector<EpisodeJob> jobs =
         ExpandJobs(s.loaded, s.conditions, plan_.jobs.size(), options_.expand, plan_.resources);
@@ -102,6 +103,28 @@ class ScenarioPlanner {
       }
     }
     CheckRate(*loaded, c.spec.control_hz, at);  // each scenario's rate, a shared policy too
+  }
+
+  // Every job is held in memory (its spec included, about a kilobyte): a file asking for
+  // billions of episodes would exhaust the memory before the first one ran.
+  bool CountFits(const PlannedScenario& s) {
+    constexpr double kMaxEpisodes = 200000;
+    double episodes = 0;
+    for (const scenario::Condition& c : s.conditions) {
+      double combos = 0;
+      for (const scenario::RobotEntry& r : c.spec.robots) combos += r.variants.size();
+      const int per_repeat = options_.expand.episodes_override > 0
+                                 ? options_.expand.episodes_override
+                                 : c.spec.episodes;
+      episodes += combos * std::max<size_t>(1, c.spec.gaits.size()) * c.spec.repeats * per_repeat;
+    }
+    if (episodes <= kMaxEpisodes) return true;
+    std::ostringstream got;
+    got.precision(15);
+    got << episodes << " (conditions x robot variants x gaits x repeats x episodes)";
+    Line("/episodes", "at most 200000 episodes in one run (split a larger one into runs)",
+         got.str());
+    return false;
   }
 
   // A policy made for another control rate would run, at the wrong rate, without a word.
