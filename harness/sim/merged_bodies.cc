@@ -40,13 +40,6 @@ Composite CompositeOf(const std::vector<LinkModel>& links, const BodyPartition& 
   return {m, com, I};
 }
 
-// Index into model.joints of the joint whose child is `link`, -1 when none is.
-int JointOfLink(const RobotModel& model, int link) {
-  for (size_t k = 0; k < model.joints.size(); ++k)
-    if (model.joints[k].link == link) return static_cast<int>(k);
-  return -1;
-}
-
 }  // namespace
 
 BodyPartition PartitionLinks(const std::vector<LinkModel>& links, const std::vector<bool>& locked,
@@ -86,16 +79,6 @@ void SetMassProperties(const RobotModel& model, double added_base_mass_kg,
       com += base_com_shift_m;
       if (!(m > 0))
         throw std::invalid_argument("added_base_mass_kg leaves a non-positive base mass");
-    } else {
-      // armature (reflected rotor inertia) as extra inertia about the joint axis: btMultiBody
-      // has no joint-space armature; this gets the joint's own inertia right, at the cost of a
-      // small over-count in the coupling with the parent's rotation
-      const int first = body.first_link;
-      const int j = JointOfLink(model, first);
-      if (j >= 0) {
-        const Eigen::Vector3d a = links[first].axis_L;
-        I += model.joints[j].actuator.armature_kg_m2 * a * a.transpose();
-      }
     }
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(I);
     Eigen::Matrix3d R = eig.eigenvectors();

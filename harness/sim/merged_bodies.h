@@ -37,9 +37,9 @@ BodyPartition PartitionLinks(const std::vector<LinkModel>& links, const std::vec
 
 // Fills each body's mass, COM principal frame X_LB and principal moments from its links. The
 // base also gets legged_gym's randomization: added_base_mass_kg and a COM shift (in L, inertia
-// unchanged); throws std::invalid_argument when that leaves a non-positive base mass. A body
-// that starts at a joint of model.joints gets the joint's armature (reflected rotor inertia)
-// as extra inertia about the joint axis. Moments are clamped to at least 1e-9 kg·m².
+// unchanged); throws std::invalid_argument when that leaves a non-positive base mass. Armature
+// is not a body inertia: the world adds it in joint space (joint_armature.h). Moments are
+// clamped to at least 1e-9 kg·m².
 void SetMassProperties(const RobotModel& model, double added_base_mass_kg,
                        const Eigen::Vector3d& base_com_shift_m, BodyPartition& partition);
 

@@ -17,6 +17,7 @@
 #include <stdexcept>
 
 #include "harness/sim/bullet_convert.h"
+#include "harness/sim/joint_armature.h"
 #include "harness/sim/merged_bodies.h"
 #include "harness/sim/terrain_collision.h"
 
@@ -39,8 +40,9 @@ struct World::Impl {
   btDefaultCollisionConfiguration config;
   btCollisionDispatcher dispatcher{&config};
   btDbvtBroadphase broadphase;
-  btMultiBodyConstraintSolver solver;
-  btMultiBodyDynamicsWorld world{&dispatcher, &broadphase, &solver, &config};
+  JointArmature armature;  // the drives' rotor inertia, in joint space
+  ArmatureConstraintSolver solver{armature};
+  ArmatureDynamicsWorld world{&dispatcher, &broadphase, &solver, &config, armature};
   std::unique_ptr<TerrainCollision> ground;
   std::unique_ptr<btMultiBody> mb;
   std::vector<Body> bodies;                // bodies[0] is the base
@@ -124,8 +126,8 @@ void World::Impl::TakeBodies(BodyPartition partition) {
 
 void World::Impl::BuildMultiBody(const std::vector<LinkModel>& links, const WorldOptions& options) {
   const int nb = static_cast<int>(bodies.size());
-  mb = std::make_unique<btMultiBody>(nb - 1, bodies[0].mass_kg, ToBt(bodies[0].inertia_B), false,
-                                     false);
+  mb = std::make_unique<btMultiBody>(nb - 1, bodies[0].mass_kg, ToBt(bodies[0].inertia_B),
+                                     options.fixed_base, false);
   for (int b = 1; b < nb; ++b) {
     const Body& body = bodies[b];
     const Body& parent = bodies[body.parent_body];
@@ -228,6 +230,10 @@ World::World(const RobotModel& model, const WorldOptions& options, const Terrain
   im.BuildMultiBody(model.links, options);
   im.AddColliders(model.links);
   joint_dof_ = im.AddJointConstraints(model, modes.locked, options.physics_dt_s);
+  std::vector<double> armature(im.mb->getNumDofs(), 0.0);  // a welded joint has none
+  for (size_t j = 0; j < joint_dof_.size(); ++j)
+    if (joint_dof_[j] >= 0) armature[joint_dof_[j]] = model.joints[j].actuator.armature_kg_m2;
+  im.armature.Add(im.mb.get(), armature);
   passive_ = modes.passive;
   locked_rad_.assign(model.joints.size(), 0.0);
   for (size_t j = 0; j < model.joints.size(); ++j)

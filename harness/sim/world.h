@@ -33,6 +33,7 @@ struct WorldOptions {
   Eigen::Vector3d base_com_shift_m = Eigen::Vector3d::Zero();  // root COM shift, in R
   int solver_iterations = 10;              // sequential-impulse iterations (Bullet default)
   Eigen::Vector3d gravity_W{0, 0, -9.81};  // m/s²
+  bool fixed_base = false;                 // the root welded to the world (tests, a hung robot)
 };
 
 // Contact of one robot link with the ground, summed over its contact points.

@@ -42,7 +42,7 @@ class RayWorld {
 
 constexpr double kTol = 1e-4;
 
-TerrainSpec Spec(TerrainKind kind) {
+TerrainSpec CollisionSpec(TerrainKind kind) {
   TerrainSpec spec;
   spec.kind = kind;
   spec.border_m = 2.0;
@@ -50,7 +50,7 @@ TerrainSpec Spec(TerrainKind kind) {
 }
 
 TEST(TerrainCollisionTest, FlatIsPlaneAtZero) {
-  const TerrainSpec spec = Spec(TerrainKind::kFlat);
+  const TerrainSpec spec = CollisionSpec(TerrainKind::kFlat);
   Rng rng(1);
   const HeightField f = GenerateTerrain(spec, rng, nullptr);
   TerrainCollision terrain(f, spec);
@@ -65,7 +65,7 @@ TEST(TerrainCollisionTest, FlatIsPlaneAtZero) {
 }
 
 TEST(TerrainCollisionTest, SetContactReachesTheObjects) {
-  const TerrainSpec spec = Spec(TerrainKind::kRamp);
+  const TerrainSpec spec = CollisionSpec(TerrainKind::kRamp);
   Rng rng(1);
   TerrainCollision terrain(GenerateTerrain(spec, rng, nullptr), spec);
   terrain.SetContact(0.7, 0.2);
@@ -98,17 +98,17 @@ void CheckSmooth(const TerrainSpec& spec, uint64_t seed) {
 }
 
 TEST(TerrainCollisionTest, UnevenGroundIsWhereHeightAtSays) {
-  CheckSmooth(Spec(TerrainKind::kUneven), 3);
+  CheckSmooth(CollisionSpec(TerrainKind::kUneven), 3);
   // an asymmetric range moves the height AABB's centre (where Bullet puts the shape) off 0
-  TerrainSpec spec = Spec(TerrainKind::kUneven);
+  TerrainSpec spec = CollisionSpec(TerrainKind::kUneven);
   spec.uneven.min_height_m = -0.01;
   spec.uneven.max_height_m = 0.06;
   CheckSmooth(spec, 4);
 }
 
 TEST(TerrainCollisionTest, RampGroundIsWhereHeightAtSays) {
-  CheckSmooth(Spec(TerrainKind::kRamp), 5);
-  TerrainSpec spec = Spec(TerrainKind::kRamp);
+  CheckSmooth(CollisionSpec(TerrainKind::kRamp), 5);
+  TerrainSpec spec = CollisionSpec(TerrainKind::kRamp);
   spec.ramp.down = false;  // ends in a cliff down to the border at the tile's +x edge
   spec.ramp.slope_deg = 10;
   CheckSmooth(spec, 6);
@@ -153,7 +153,7 @@ TEST(TerrainCollisionTest, StepsAreFlatTopsWithVerticalWalls) {
   int flat_points = 0, centres = 0, walls = 0;
   for (uint64_t seed : {11, 12, 13}) {
     for (bool quantize : {true, false}) {
-      TerrainSpec spec = Spec(TerrainKind::kSteps);
+      TerrainSpec spec = CollisionSpec(TerrainKind::kSteps);
       spec.steps.quantize = quantize;
       spec.steps.max_height_m = 0.029;
       Rng rng(seed);
@@ -210,7 +210,7 @@ TEST(TerrainCollisionTest, StepsAreFlatTopsWithVerticalWalls) {
 
 TEST(TerrainCollisionTest, StairRisersAreVertical) {
   for (bool down : {false, true}) {
-    TerrainSpec spec = Spec(TerrainKind::kStairs);
+    TerrainSpec spec = CollisionSpec(TerrainKind::kStairs);
     spec.stairs.down = down;
     Rng rng(9);
     TerrainInfo info;
