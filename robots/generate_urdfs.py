@@ -72,6 +72,12 @@ def box_dims_from_inertia(mass, inertia):
 
 
 BASE_BOX = box_dims_from_inertia(BASE8_MASS, BASE_I)  # 0.4007 x 0.2162 x 0.0412 m
+# The mass model above is a uniform box; the collision and visual boxes are the bounds of ERD's
+# base meshes (solo_description/meshes/stl: with_foot/solo_body.stl for solo8 and solo9,
+# solo12/solo_12_base.stl for solo12), which run from z = -0.025 to +0.028 m in the base frame.
+BASE8_SHAPE = (0.424, 0.2092, 0.053)
+BASE12_SHAPE = (0.4482, 0.21895, 0.053)
+BASE_SHAPE_Z = 0.0015  # the boxes' centre above the base frame origin
 
 
 def box_inertia(mass, dims):
@@ -251,7 +257,7 @@ def header(name, note):
 def solo8():
     base = (BASE8_MASS, (0, 0, 0), BASE_I)
     out = header("solo8", "Total mass 2.17785 kg.")
-    out += link_xml("base_link", base, shape_xml(box(BASE_BOX), (0, 0, 0), "body"))
+    out += link_xml("base_link", base, shape_xml(box(BASE8_SHAPE), (0, 0, BASE_SHAPE_Z), "body"))
     for leg in LEGS:
         sx, sy = leg_signs(leg)
         out += leg_chain(leg, "base_link", (sx * HFE_SOLO8[0], sy * HFE_SOLO8[1], 0), False)
@@ -261,7 +267,7 @@ def solo8():
 def solo12():
     base = (BASE12_MASS, (0, 0, 0), BASE_I)
     out = header("solo12", "Total mass 2.50000 kg.")
-    out += link_xml("base_link", base, shape_xml(box(BASE_BOX), (0, 0, 0), "body"))
+    out += link_xml("base_link", base, shape_xml(box(BASE12_SHAPE), (0, 0, BASE_SHAPE_Z), "body"))
     for leg in LEGS:
         sx, sy = leg_signs(leg)
         out += leg_chain(leg, "base_link", (sx * HAA_SOLO12[0], sy * HAA_SOLO12[1], 0), True)
@@ -270,20 +276,20 @@ def solo12():
 
 def solo9():
     front, rear = solo9_halves()
-    a, b, c = BASE_BOX
+    a, b, c = BASE8_SHAPE
     half_len = WAIST_HALF_GAP + a / 2  # collision box from the waist to the half's end
     hip_x = HFE_SOLO8[0] + WAIST_HALF_GAP
     out = header("solo9", "solo8 with a waist: base cut at x = 0, each half pushed out by\n"
                  "     1.85 cm, 0.18 kg waist motor per half, 0.04 kg driver board on the rear.")
     out += link_xml("base_front", front,
-                    shape_xml(box((half_len, b, c)), (half_len / 2, 0, 0), "body"))
+                    shape_xml(box((half_len, b, c)), (half_len / 2, 0, BASE_SHAPE_Z), "body"))
     for leg in ("FL", "FR"):
         _, sy = leg_signs(leg)
         out += leg_chain(leg, "base_front", (hip_x, sy * HFE_SOLO8[1], 0), False)
     out += joint_xml("waist", "continuous", "base_front", "base_rear", (0, 0, 0), (1, 0, 0),
                      effort=WAIST_TORQUE_NM, dynamics=(WAIST_DAMPING, WAIST_FRICTION))
     out += link_xml("base_rear", rear,
-                    shape_xml(box((half_len, b, c)), (-half_len / 2, 0, 0), "body"))
+                    shape_xml(box((half_len, b, c)), (-half_len / 2, 0, BASE_SHAPE_Z), "body"))
     for leg in ("HL", "HR"):
         _, sy = leg_signs(leg)
         out += leg_chain(leg, "base_rear", (-hip_x, sy * HFE_SOLO8[1], 0), False)

@@ -64,7 +64,7 @@ class SpecReader {
     c.Required("default_base_height_m", spec_.default_base_height_m, Range::Positive());
     custom("standing_pd", &SpecReader::StandingPd, "an object");
     custom("feet", &SpecReader::Feet, "an array");
-    custom("termination_contacts", &SpecReader::Contacts, "an array");
+    custom("termination_contacts", &SpecReader::Contacts, "an array or an object");
     custom("variants", &SpecReader::Variants, "an object", false);
     c.Required("assumptions", spec_.assumptions);
     r_.Object(root, "", c.fields());
@@ -170,9 +170,31 @@ class SpecReader {
     return r_.Is(v, p, in_urdf, "a link of " + (urdf_ ? urdf_->file_name : ""));
   }
 
+  // One array (the "base" set), or an object of named arrays that includes "base".
   void Contacts(const Json& v, const std::string& p) {
-    r_.Array(v, p, [this](const Json& e, const std::string& ep) {
-      if (IsLink(e, ep)) spec_.termination_contact_links.push_back(e.get<std::string>());
+    auto& sets = spec_.termination_contact_sets;
+    if (v.is_array()) {
+      ContactSet(v, p, sets["base"]);
+    } else if (r_.Is(v, p, v.is_object() && v.contains("base"),
+                     "an array of links, or an object of named arrays with a \"base\" set")) {
+      r_.Map(v, p, [&](const std::string& name, const Json& links, const std::string& lp) {
+        if (r_.Is(Json(name), lp, IsSetName(name),
+                  "a set name of lowercase letters, digits and '_'"))
+          ContactSet(links, lp, sets[name]);
+      });
+    }
+    spec_.termination_contact_links = sets["base"];
+  }
+
+  static bool IsSetName(const std::string& name) {
+    return !name.empty() && name.size() <= 64 && std::all_of(name.begin(), name.end(), [](char ch) {
+      return (ch >= 'a' && ch <= 'z') || (ch >= '0' && ch <= '9') || ch == '_';
+    });
+  }
+
+  void ContactSet(const Json& v, const std::string& p, std::vector<std::string>& out) {
+    r_.Array(v, p, [&](const Json& e, const std::string& ep) {
+      if (IsLink(e, ep)) out.push_back(e.get<std::string>());
     });
   }
 

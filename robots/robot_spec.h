@@ -67,9 +67,12 @@ struct RobotSpec {
   double standing_kp_Nm_per_rad = 0;  // PD gains that hold the default pose (stand checks)
   double standing_kd_Nm_s_per_rad = 0;
   std::vector<FootSpec> feet;                          // in leg order FL, FR, HL, HR
-  std::vector<std::string> termination_contact_links;  // ground contact ends the episode
-  std::vector<VariantSpec> variants;                   // always includes "default" first
-  std::vector<std::string> assumptions;                // every modelling assumption, in words
+  std::vector<std::string> termination_contact_links;  // the "base" set below
+  // Named sets of links whose ground contact ends an episode, the scenario choosing one
+  // (termination.contacts): "base" always, "base_and_upper_legs" for legged_gym's solo8 setup.
+  std::map<std::string, std::vector<std::string>> termination_contact_sets;
+  std::vector<VariantSpec> variants;     // always includes "default" first
+  std::vector<std::string> assumptions;  // every modelling assumption, in words
 
   // The variant named `name`; throws std::runtime_error listing the known variants.
   const VariantSpec& Variant(const std::string& name) const;

@@ -4,6 +4,7 @@
 #include <set>
 #include <sstream>
 
+#include "harness/core/json_reader.h"
 #include "harness/policy/backends.h"
 
 namespace solobench::run {
@@ -71,6 +72,7 @@ class ScenarioPlanner {
   bool LoadPolicies(const PlannedScenario& s) {
     for (const scenario::Condition& c : s.conditions) {
       for (const scenario::RobotEntry& entry : c.spec.robots) {
+        CheckContactSet(c, entry.robot);
         for (const std::string& gait : c.spec.gaits) LoadPolicy(c, entry.robot, gait);
       }
     }
@@ -125,6 +127,19 @@ class ScenarioPlanner {
     Line("/episodes", "at most 200000 episodes in one run (split a larger one into runs)",
          got.str());
     return false;
+  }
+
+  // termination.contacts names a set every robot of the scenario must have in robot.json.
+  void CheckContactSet(const scenario::Condition& c, const std::string& robot) {
+    const std::string& name = c.spec.termination.contacts;
+    const auto it = plan_.resources.models.find(robot);
+    if (it == plan_.resources.models.end() || it->second->termination_sets.count(name) > 0) return;
+    if (!seen_.insert("contacts " + robot + " " + name).second) return;
+    core::Names sets;
+    for (const auto& [set, links] : it->second->termination_sets) sets.push_back(set);
+    Line("/termination/contacts",
+         "one of " + robot + "'s termination-contact sets " + core::QuotedList(sets),
+         "\"" + name + "\"");
   }
 
   // A policy made for another control rate would run, at the wrong rate, without a word.

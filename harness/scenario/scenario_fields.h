@@ -139,6 +139,7 @@ void Visit(RandomizationSection& s, V& v) {
 template <class V>
 void Visit(sim::TerminationSpec& s, V& v) {
   v("on_contact", s.on_contact);
+  v("contacts", s.contacts);
   v("contact_force_N", s.contact_force_N);
   v("min_base_height_m", s.min_base_height_m);
   v("max_roll_rad", s.max_roll_rad);

@@ -325,6 +325,10 @@ RobotModel BuildRobotModel(const robots::RobotSpec& spec) {
     model.foot_links.push_back(SpecLinkIndex(model, f.link, "foot", file));
   for (const auto& t : spec.termination_contact_links)
     model.termination_links.push_back(SpecLinkIndex(model, t, "termination contact", file));
+  for (const auto& [name, links] : spec.termination_contact_sets)
+    for (const auto& t : links)
+      model.termination_sets[name].push_back(SpecLinkIndex(model, t, "termination contact", file));
+  model.termination_sets.try_emplace("base", model.termination_links);
   return model;
 }
 

@@ -10,6 +10,7 @@
 
 #include <Eigen/Geometry>
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -60,6 +61,7 @@ struct RobotModel {
   std::vector<JointModel> joints;      // robot.json joint_order (observation / action order)
   std::vector<int> foot_links;         // per spec.feet, indices into links
   std::vector<int> termination_links;  // per spec.termination_contact_links
+  std::map<std::string, std::vector<int>> termination_sets;  // per termination_contact_sets
 
   int num_dofs() const { return static_cast<int>(joints.size()); }
   double TotalMass() const;

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
 
 namespace solobench::sim {
 
@@ -45,9 +46,13 @@ Termination CheckTermination(const TerminationSpec& spec, const World& world, co
                  model.joints[j].name +
                      Format(" speed %.3g rad/s > %.3g rad/s", s.dq[j], spec.max_joint_speed_rad_s));
 
-  if (spec.on_contact && !model.termination_links.empty()) {
+  if (spec.on_contact) {
     const std::vector<LinkContact>& contacts = s.link_contacts;
-    for (int link : model.termination_links) {
+    const auto set = model.termination_sets.find(spec.contacts);
+    if (set == model.termination_sets.end())  // the plan refuses it before any episode
+      throw std::invalid_argument(model.spec.name + " has no termination-contact set \"" +
+                                  spec.contacts + "\"");
+    for (int link : set->second) {
       const double f = contacts[link].force_W.norm();
       if (contacts[link].in_contact && f > spec.contact_force_N)
         return end(core::EpisodeStatus::kFell,

@@ -12,6 +12,7 @@ namespace solobench::sim {
 
 struct TerminationSpec {
   bool on_contact = true;            // ground contact of robot.json's termination links
+  std::string contacts = "base";     // which of robot.json's termination-contact sets
   double contact_force_N = 1.0;      // legged_gym: contact force > 1 N on the base
   double min_base_height_m = 0.0;    // above the terrain under the base; 0 disables
   double max_roll_rad = 0.0;         // |roll| limit; 0 disables

@@ -14,13 +14,13 @@
       <inertia ixx="0.00578574" ixy="0" ixz="0" iyy="0.01938108" iyz="0" izz="0.02476124"/>
     </inertial>
     <visual>
-      <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><box size="0.40073 0.21621 0.04121"/></geometry>
+      <origin xyz="0 0 0.0015" rpy="0 0 0"/>
+      <geometry><box size="0.424 0.2092 0.053"/></geometry>
       <material name="body"/>
     </visual>
     <collision>
-      <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><box size="0.40073 0.21621 0.04121"/></geometry>
+      <origin xyz="0 0 0.0015" rpy="0 0 0"/>
+      <geometry><box size="0.424 0.2092 0.053"/></geometry>
     </collision>
   </link>
   <joint name="FL_HFE" type="revolute">

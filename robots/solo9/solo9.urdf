@@ -15,13 +15,13 @@
       <inertia ixx="0.00296343" ixy="0" ixz="0" iyy="0.00367886692" iyz="0" izz="0.00636894692"/>
     </inertial>
     <visual>
-      <origin xyz="0.10943 0 0" rpy="0 0 0"/>
-      <geometry><box size="0.21886 0.21621 0.04121"/></geometry>
+      <origin xyz="0.11525 0 0.0015" rpy="0 0 0"/>
+      <geometry><box size="0.2305 0.2092 0.053"/></geometry>
       <material name="body"/>
     </visual>
     <collision>
-      <origin xyz="0.10943 0 0" rpy="0 0 0"/>
-      <geometry><box size="0.21886 0.21621 0.04121"/></geometry>
+      <origin xyz="0.11525 0 0.0015" rpy="0 0 0"/>
+      <geometry><box size="0.2305 0.2092 0.053"/></geometry>
     </collision>
   </link>
   <joint name="FL_HFE" type="revolute">
@@ -177,13 +177,13 @@
       <inertia ixx="0.00296884667" ixy="0" ixz="0" iyy="0.00370308822" iyz="0" izz="0.00639841822"/>
     </inertial>
     <visual>
-      <origin xyz="-0.10943 0 0" rpy="0 0 0"/>
-      <geometry><box size="0.21886 0.21621 0.04121"/></geometry>
+      <origin xyz="-0.11525 0 0.0015" rpy="0 0 0"/>
+      <geometry><box size="0.2305 0.2092 0.053"/></geometry>
       <material name="body"/>
     </visual>
     <collision>
-      <origin xyz="-0.10943 0 0" rpy="0 0 0"/>
-      <geometry><box size="0.21886 0.21621 0.04121"/></geometry>
+      <origin xyz="-0.11525 0 0.0015" rpy="0 0 0"/>
+      <geometry><box size="0.2305 0.2092 0.053"/></geometry>
     </collision>
   </link>
   <joint name="HL_HFE" type="revolute">

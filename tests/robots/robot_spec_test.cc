@@ -246,6 +246,35 @@ TEST_F(RobotSpecFileTest, TinyRobotLoads) {
   EXPECT_DOUBLE_EQ(spec.variants[1].joints.at("knee").locked_angle_rad, -1);
 }
 
+// termination_contacts: one array is the "base" set; an object names several, "base" among them.
+TEST_F(RobotSpecFileTest, TerminationContactSets) {
+  Write("robot.json", kTinyJson);
+  const RobotSpec single = LoadRobotSpec(dir_ / "robot.json");
+  EXPECT_EQ(single.termination_contact_sets.at("base"), (std::vector<std::string>{"base_link"}));
+  EXPECT_EQ(single.termination_contact_links, (std::vector<std::string>{"base_link"}));
+
+  Json j = Tiny();
+  j["termination_contacts"] = {{"base", {"base_link"}}, {"base_and_foot", {"base_link", "foot"}}};
+  Write("robot.json", j.dump());
+  const RobotSpec named = LoadRobotSpec(dir_ / "robot.json");
+  EXPECT_EQ(named.termination_contact_sets.size(), 2u);
+  EXPECT_EQ(named.termination_contact_sets.at("base_and_foot"),
+            (std::vector<std::string>{"base_link", "foot"}));
+
+  j["termination_contacts"] = {{"legs", {"foot"}}};
+  EXPECT_EQ(Error(j), File() +
+                          ": /termination_contacts: expected an array of links, or an object of "
+                          "named arrays with a \"base\" set, got an object");
+  j["termination_contacts"] = {{"base", {"base_link"}}, {"Legs", {"foot"}}};
+  EXPECT_EQ(Error(j), File() +
+                          ": /termination_contacts/Legs: expected a set name of lowercase "
+                          "letters, digits and '_', got string \"Legs\"");
+  j["termination_contacts"] = {{"base", {"base_link"}}, {"legs", {"shin"}}};
+  EXPECT_EQ(Error(j), File() +
+                          ": /termination_contacts/legs/0: expected a link of tiny.urdf, got "
+                          "string \"shin\"");
+}
+
 TEST_F(RobotSpecFileTest, UnknownKey) {
   Json j = Tiny();
   j["standing_pd"]["kv"] = 1;

@@ -76,7 +76,7 @@ TEST(ScenarioJsonTest, RandomizationRoundTrips) {
 
 TEST(ScenarioJsonTest, TerminationMetricsOutputsRoundTrip) {
   ExpectRoundTrip<sim::TerminationSpec>(
-      R"({"on_contact": false, "contact_force_N": 2.0, "min_base_height_m": 0.1,
+      R"({"on_contact": false, "contacts": "base_and_upper_legs", "contact_force_N": 2.0, "min_base_height_m": 0.1,
           "max_roll_rad": 0.5, "max_pitch_rad": 0.6, "max_base_speed_m_s": 20.0,
           "max_joint_speed_rad_s": 100.0})");
   ExpectRoundTrip<metrics::MetricOptions>(R"({"steady_start_s": 2.0, "contact_speed_m_s": 0.05})");
@@ -130,7 +130,7 @@ ScenarioSpec Sample() {
   s.randomization.values.friction = Distribution::Constant(0.8);
   s.randomization.values.restitution = Distribution::Uniform(0, 0.1);
   s.randomization.values.spawn_yaw_rad = Distribution::Uniform(-0.1, 0.1);
-  s.termination = {false, 2.0, 0.1, 0.5, 0.6, 20.0, 100.0};
+  s.termination = {false, "base_and_upper_legs", 2.0, 0.1, 0.5, 0.6, 20.0, 100.0};
   s.duration_s = 20;
   s.physics_hz = 2000;
   s.control_hz = 100;
