@@ -82,7 +82,8 @@ const std::vector<MetricInfo>& MetricCatalog() {
        "max − min waist angle over the window (robots with a waist)"},
       // gait
       {"gait_code", "", kNeither,
-       "contact pattern: 0 unknown, 1 stand, 2 trot, 3 bound, 4 pace, 5 walk, 6 pronk"},
+       "contact pattern: 0 unknown, 1 stand, 2 trot, 3 bound, 4 pace, 5 walk, 6 pronk",
+       Scale::kCategorical},
       {"gait_match", "", kHigher,
        "1 if the contact pattern is the policy's gait (trot, leap = bound, crawl = walk), else "
        "0 (mean: fraction recognised)"},
@@ -91,11 +92,20 @@ const std::vector<MetricInfo>& MetricCatalog() {
       {"duty_factor_fr", "", kNeither, "fraction of the cycle the FR foot is in contact"},
       {"duty_factor_hl", "", kNeither, "fraction of the cycle the HL foot is in contact"},
       {"duty_factor_hr", "", kNeither, "fraction of the cycle the HR foot is in contact"},
-      {"phase_offset_fr_cycle", "cycle", kNeither, "FR touchdown phase after FL's, in [0, 1)"},
-      {"phase_offset_hl_cycle", "cycle", kNeither, "HL touchdown phase after FL's, in [0, 1)"},
-      {"phase_offset_hr_cycle", "cycle", kNeither, "HR touchdown phase after FL's, in [0, 1)"},
+      {"phase_offset_fr_cycle", "cycle", kNeither, "FR touchdown phase after FL's, in [0, 1)",
+       Scale::kCircular},
+      {"phase_offset_hl_cycle", "cycle", kNeither, "HL touchdown phase after FL's, in [0, 1)",
+       Scale::kCircular},
+      {"phase_offset_hr_cycle", "cycle", kNeither, "HR touchdown phase after FL's, in [0, 1)",
+       Scale::kCircular},
   };
   return catalog;
+}
+
+Scale ScaleOf(const std::string& name) {
+  for (const MetricInfo& m : MetricCatalog())
+    if (m.name == name) return m.scale;
+  return Scale::kLinear;
 }
 
 const MetricInfo* FindMetric(const std::string& name) {

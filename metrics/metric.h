@@ -13,12 +13,21 @@ namespace solobench::metrics {
 enum class Direction { kHigherIsBetter, kLowerIsBetter, kNeither };
 const char* ToString(Direction d);  // "higher", "lower", "neither"
 
+// How a metric's values aggregate over episodes: linearly (mean, std, median, bootstrap),
+// on the circle (phases in cycles: circular mean and std), or not at all (a category coded as
+// a number, such as gait_code: counts only).
+enum class Scale { kLinear, kCircular, kCategorical };
+
 struct MetricInfo {
   std::string name;  // column name, snake_case with the unit last: "yaw_rate_mae_rad_s"
   std::string unit;  // display unit: "rad/s", "%", "m", "" (dimensionless)
   Direction direction = Direction::kNeither;
   std::string description;  // one line for reports
+  Scale scale = Scale::kLinear;
 };
+
+// The catalogue's scale for `name`; kLinear for a name it does not list.
+Scale ScaleOf(const std::string& name);
 
 // Where a metric looks. The steady window skips the start (the robot accelerating after a
 // reset, legged_gym's command transients) and ends at the episode's end.

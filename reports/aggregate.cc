@@ -94,9 +94,16 @@ void CountStatus(core::EpisodeStatus status, StatusCounts& counts) {
 
 }  // namespace
 
+const char* const kAggregationRule =
+    "Survival: mean ± std over repeats (the mean alone for one repeat); interval: Wilson's,\n"
+    "over the group's episodes pooled. Metrics: mean ± std over the episodes that survived\n"
+    "(n= when some are left out); phases take the circular mean and std, gait_code is not\n"
+    "averaged. Episodes that fell, diverged or ended in error count in survival only; every\n"
+    "row is kept.";
+
 bool EntersMetricAggregates(core::EpisodeStatus status, const std::string& metric) {
   if (metric == "survived" || metric == "end_time_s") return true;
-  return status != core::EpisodeStatus::kDiverged && status != core::EpisodeStatus::kError;
+  return status == core::EpisodeStatus::kSurvived;
 }
 
 namespace {
@@ -108,24 +115,23 @@ AggregateRow Summarise(const std::vector<const metrics::EpisodeRecord*>& group,
   row.episodes = static_cast<int>(group.size());
   row.bootstrap = bootstrap;
 
-  // survival: per-repeat rates for the paper's ±, per-episode indicators for the bootstrap
+  // survival: per-repeat rates for the paper's ±, the pooled episodes for the interval
   std::map<int, std::pair<int, int>> by_repeat;  // repeat -> (survived, episodes)
-  std::vector<double> survived_pct;
   for (const auto* r : group) {
     CountStatus(r->status, row.status);
-    const bool survived = r->status == core::EpisodeStatus::kSurvived;
     auto& [ok, n] = by_repeat[r->repeat];
-    ok += survived;
+    ok += r->status == core::EpisodeStatus::kSurvived;
     ++n;
-    survived_pct.push_back(survived ? 100.0 : 0.0);
   }
   std::vector<double> repeat_pct;
   for (const auto& [repeat, counts] : by_repeat)
     repeat_pct.push_back(100.0 * counts.first / counts.second);
   row.repeats = static_cast<int>(repeat_pct.size());
   row.survival_mean_pct = metrics::Mean(repeat_pct);
-  row.survival_std_pct = metrics::StdDev(repeat_pct);
-  row.survival_ci_pct = BootstrapMeanInterval(survived_pct, bootstrap);
+  row.survival_std_pct = repeat_pct.size() >= 2 ? metrics::StdDev(repeat_pct) : metrics::kNaN;
+  const metrics::RateInterval wilson =
+      metrics::WilsonInterval(row.status.survived, row.episodes, bootstrap.confidence);
+  row.survival_ci_pct = {100 * wilson.low, 100 * wilson.high};
 
   for (const auto& info : infos) {
     MetricSummary m;
@@ -134,17 +140,28 @@ AggregateRow Summarise(const std::vector<const metrics::EpisodeRecord*>& group,
     for (const auto* r : group) {
       const auto it = r->metrics.find(info.name);
       if (!EntersMetricAggregates(r->status, info.name))
-        ++m.broken_count;
+        ++(r->status == core::EpisodeStatus::kFell ? m.fell_count : m.broken_count);
       else if (it == r->metrics.end() || std::isnan(it->second))
         ++m.nan_count;
       else
         values.push_back(it->second);
     }
     m.count = static_cast<int>(values.size());
-    m.mean = metrics::Mean(values);
-    m.std = metrics::StdDev(values);
-    m.median = metrics::Median(values);
-    m.mean_ci = BootstrapMeanInterval(values, bootstrap);
+    switch (metrics::ScaleOf(info.name)) {
+      case metrics::Scale::kLinear:
+        m.mean = metrics::Mean(values);
+        m.std = values.size() >= 2 ? metrics::StdDev(values) : metrics::kNaN;
+        m.median = metrics::Median(values);
+        m.mean_ci = BootstrapMeanInterval(values, bootstrap);
+        break;
+      case metrics::Scale::kCircular:
+        m.mean = metrics::CircularMeanCycle(values);
+        m.std = metrics::CircularStdCycle(values);
+        m.mean_ci = BootstrapCircularMeanInterval(values, bootstrap);
+        break;
+      case metrics::Scale::kCategorical:
+        break;  // a code is not a quantity: its mean would be a category of no episode
+    }
     row.metrics.push_back(std::move(m));
   }
   return row;
@@ -253,7 +270,12 @@ bool NaturalLess(const std::string& a, const std::string& b) {
   return a < b;  // equal by value ("01" vs "1"): fall back so the order stays strict
 }
 
-Interval BootstrapMeanInterval(const std::vector<double>& x, const BootstrapOptions& options) {
+namespace {
+
+// The percentile interval of `statistic` over resamples of x (with replacement, SplitMix64).
+template <class Statistic>
+Interval BootstrapInterval(const std::vector<double>& x, const BootstrapOptions& options,
+                           Statistic statistic) {
   if (options.resamples < 1)
     throw std::invalid_argument("BootstrapMeanInterval: resamples must be >= 1, got " +
                                 std::to_string(options.resamples));
@@ -262,14 +284,33 @@ Interval BootstrapMeanInterval(const std::vector<double>& x, const BootstrapOpti
                                 std::to_string(options.confidence));
   if (x.empty()) return {};
   core::SplitMix64Stream rng(options.seed);
-  std::vector<double> means(static_cast<size_t>(options.resamples));
-  for (double& mean : means) {
-    double sum = 0;
-    for (size_t k = 0; k < x.size(); ++k) sum += x[rng.Below(x.size())];
-    mean = sum / static_cast<double>(x.size());
+  std::vector<double> stats(static_cast<size_t>(options.resamples)), sample(x.size());
+  for (double& stat : stats) {
+    for (double& v : sample) v = x[rng.Below(x.size())];
+    stat = statistic(sample);
   }
   const double tail = (1 - options.confidence) / 2;
-  return {metrics::Quantile(means, tail), metrics::Quantile(means, 1 - tail)};
+  return {metrics::Quantile(stats, tail), metrics::Quantile(stats, 1 - tail)};
+}
+
+}  // namespace
+
+Interval BootstrapMeanInterval(const std::vector<double>& x, const BootstrapOptions& options) {
+  return BootstrapInterval(x, options, [](const std::vector<double>& s) {
+    double sum = 0;
+    for (double v : s) sum += v;
+    return sum / static_cast<double>(s.size());
+  });
+}
+
+Interval BootstrapCircularMeanInterval(const std::vector<double>& x,
+                                       const BootstrapOptions& options) {
+  const double centre = metrics::CircularMeanCycle(x);
+  const Interval offsets = BootstrapInterval(x, options, [centre](const std::vector<double>& s) {
+    const double d = metrics::CircularMeanCycle(s) - centre;
+    return d - std::ceil(d - 0.5);  // into (−0.5, 0.5]
+  });
+  return {centre + offsets.low, centre + offsets.high};
 }
 
 }  // namespace solobench::reports

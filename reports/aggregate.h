@@ -3,10 +3,12 @@
 //
 // Survival follows the paper's Tables II and III: per repeat, survived episodes / episodes of
 // that repeat; the row's survival is the mean ± sample std of those rates across repeats, in
-// percent. Failed episodes are never dropped: every status is counted, and an episode that ended
-// in error counts as not survived (the status counts say how many of those there were).
+// percent (the std is undefined, NaN, for one repeat). Its interval is Wilson's score interval
+// over all the group's episodes pooled: every episode has its own seed, so the repeats are
+// draws of the same rate. Failed episodes are never dropped: every status is counted, and an
+// episode that ended in error counts as not survived.
 //
-// Confidence intervals are percentile bootstraps drawn from SplitMix64, not std::random
+// Metric intervals are percentile bootstraps drawn from SplitMix64, not std::random
 // distributions, whose output differs between standard libraries: the same records give the
 // same intervals on every machine. Each interval restarts the generator from the same seed, so
 // one interval can be recomputed from its values alone, whatever else was aggregated.
@@ -46,21 +48,30 @@ struct Interval {
   double high = std::numeric_limits<double>::quiet_NaN();
 };
 
-// The aggregation rule: an episode that survived or fell contributes its metrics (a fallen one
-// judged on its steady window up to the fall); one that diverged or ended in error contributes
-// to survival and end_time_s only, since its numbers came from a physics or a policy that had
-// blown up (a diverged episode once put 1,084,742 m into a group's turning radius).
+// The aggregation rule: the metrics of a group are those of its survivors. An episode that fell
+// contributes to survival and end_time_s only (its window ends at the fall, and a partial
+// window of a falling robot is not the gait's: 9 fallen episodes once doubled a group's roll
+// RMS); one that diverged or ended in error likewise, since its numbers came from a physics or
+// a policy that had blown up. Every row is still stored and exported.
 bool EntersMetricAggregates(core::EpisodeStatus status, const std::string& metric);
+
+// The rules above in one paragraph, which every report states beside its tables.
+extern const char* const kAggregationRule;
 
 struct MetricSummary {
   metrics::MetricInfo info;  // name, unit, direction, as given in AggregateOptions
-  int count = 0;             // values that entered the statistics (not NaN)
-  int nan_count = 0;         // values that were NaN or missing, excluded
-  int broken_count = 0;      // episodes that diverged or ended in error, excluded (see below)
+  int count = 0;             // values that entered the statistics (survivors, not NaN)
+  int nan_count = 0;         // survivors' values that were NaN or missing, excluded
+  int fell_count = 0;        // episodes that fell, excluded (EntersMetricAggregates)
+  int broken_count = 0;      // episodes that diverged or ended in error, excluded
+  // Linear scale: mean, sample std over episodes (NaN below two values), median, bootstrap
+  // interval of the mean. Circular (phases, cycles): circular mean in [0, 1) and circular std,
+  // no median, the interval of the circular mean around it (it may run past 0 or 1).
+  // Categorical: counts only, every statistic NaN.
   double mean = std::numeric_limits<double>::quiet_NaN();
-  double std = std::numeric_limits<double>::quiet_NaN();  // sample std over episodes
+  double std = std::numeric_limits<double>::quiet_NaN();
   double median = std::numeric_limits<double>::quiet_NaN();
-  Interval mean_ci;  // bootstrap interval of the mean, resampling episodes
+  Interval mean_ci;
 };
 
 struct StatusCounts {
@@ -78,7 +89,7 @@ struct AggregateRow {
   StatusCounts status;
   double survival_mean_pct = std::numeric_limits<double>::quiet_NaN();  // mean over repeats
   double survival_std_pct = std::numeric_limits<double>::quiet_NaN();   // sample std, repeats
-  Interval survival_ci_pct;  // bootstrap interval of the survival rate, resampling episodes
+  Interval survival_ci_pct;            // Wilson interval of the pooled episodes' survival rate
   std::vector<MetricSummary> metrics;  // in AggregateOptions order, same in every row
   BootstrapOptions bootstrap;          // the settings the intervals came from
 
@@ -114,5 +125,9 @@ bool NaturalLess(const std::string& a, const std::string& b);
 // Empty x gives NaN bounds; throws std::invalid_argument for resamples < 1 or a confidence
 // outside (0, 1).
 Interval BootstrapMeanInterval(const std::vector<double>& x, const BootstrapOptions& options);
+// The same for the circular mean of phases in cycles: the resampled means as offsets from the
+// sample's circular mean, in (−0.5, 0.5], so an interval across 0 stays one interval.
+Interval BootstrapCircularMeanInterval(const std::vector<double>& x,
+                                       const BootstrapOptions& options);
 
 }  // namespace solobench::reports

@@ -1,5 +1,6 @@
 #include "reports/csv_reporter.h"
 
+#include <algorithm>
 #include <set>
 
 #include "metrics/row_schema.h"
@@ -11,8 +12,9 @@ namespace {
 const char* const kProvenanceColumns[] = {"schema_version", "solobench_version", "git_commit"};
 
 // Metric columns are "<name>_<statistic>"; names end in their unit, statistics come last.
-const char* const kMetricStatistics[] = {"mean",    "std",   "median",   "ci_low",
-                                         "ci_high", "count", "nan_count", "broken_count"};
+const char* const kMetricStatistics[] = {"mean",      "std",        "median",
+                                         "ci_low",    "ci_high",    "count",
+                                         "nan_count", "fell_count", "broken_count"};
 
 // One key field of an episode row as a cell: numbers in full precision, the status by name.
 std::string Cell(const std::string& v) { return v; }
@@ -85,6 +87,7 @@ void CsvReporter::OnAdd(const std::vector<AggregateRow>& rows, const std::string
         cells.push_back(FormatFull(v));
       cells.push_back(std::to_string(m.count));
       cells.push_back(std::to_string(m.nan_count));
+      cells.push_back(std::to_string(m.fell_count));
       cells.push_back(std::to_string(m.broken_count));
     }
     Line(std::move(cells));
@@ -93,13 +96,14 @@ void CsvReporter::OnAdd(const std::vector<AggregateRow>& rows, const std::string
 
 void CsvReporter::OnRecords(const std::vector<metrics::EpisodeRecord>& records) {
   if (records.empty()) return;
-  // the union of metric names, so a record lacking one gets an empty cell, not a shifted row
-  std::set<std::string> names;
-  for (const auto& r : records)
-    for (const auto& [name, value] : r.metrics) names.insert(name);
   std::vector<std::string> columns;
   metrics::VisitRowFields(records.front(),
                           [&](const char* name, const auto&) { columns.push_back(name); });
+  // the union of metric names, less those the row has as a field (end_time_s: one column)
+  std::set<std::string> names;
+  for (const auto& r : records)
+    for (const auto& [name, value] : r.metrics)
+      if (std::find(columns.begin(), columns.end(), name) == columns.end()) names.insert(name);
   columns.insert(columns.end(), names.begin(), names.end());
   Header(columns);
 

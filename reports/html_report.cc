@@ -239,8 +239,7 @@ void Tables(std::ostream& out, const std::vector<metrics::EpisodeRecord>& record
   auto groupings = request.groupings;
   if (groupings.empty()) groupings = {{"scenario", "robot", "variant", "gait", "condition_label"}};
   out << "<h2 id=\"tables\">Results</h2>\n<p class=\"note\">" << records.size() << " episodes, "
-      << failed << " did not survive. Survival: mean ± sample std over repeats; interval: "
-      << "percentile bootstrap over episodes. Metrics: mean ± sample std over episodes.</p>\n";
+      << failed << " did not survive. " << kAggregationRule << "</p>\n";
   for (const auto& g : groupings) {
     AggregateOptions options;
     options.group_by = g;

@@ -99,6 +99,7 @@ ordered_json ToJson(const AggregateRow& row) {
                                  {"direction", DirectionName(m.info.direction)},
                                  {"count", m.count},
                                  {"nan_count", m.nan_count},
+                                 {"fell_count", m.fell_count},
                                  {"broken_count", m.broken_count},
                                  {"mean", Number(m.mean)},
                                  {"std", Number(m.std)},
@@ -139,6 +140,7 @@ void JsonReporter::OnAdd(const std::vector<AggregateRow>& rows, const std::strin
   table["title"] = title;
   table["group_by"] = GroupColumns(rows);
   table["bootstrap"] = rows.empty() ? ordered_json(nullptr) : Bootstrap(rows.front().bootstrap);
+  table["aggregation_rule"] = kAggregationRule;
   table["groups"] = ordered_json::array();
   for (const auto& row : rows) table["groups"].push_back(ToJson(row));
   document_["tables"].push_back(std::move(table));

@@ -1,6 +1,7 @@
 #include "reports/markdown_reporter.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "reports/text_table.h"
@@ -23,16 +24,26 @@ std::string MdCell(const std::string& text) {
   return out;
 }
 
+// No "± 0" where the spread is undefined (one repeat, one episode): the mean alone.
 std::string MeanStd(double mean, double std, int decimals) {
+  if (!std::isfinite(mean)) return "—";
+  if (!std::isfinite(std)) return FormatFixed(mean, decimals);
   return FormatFixed(mean, decimals) + " ± " + FormatFixed(std, decimals);
 }
 
+// Values left out (survivors' NaN, and the episodes that did not survive) are part of the
+// answer: a cell says how many remained.
+bool Partial(const MetricSummary& m) { return m.nan_count + m.fell_count + m.broken_count > 0; }
+
 // A terminal's cell: three significant digits, the std to two.
 std::string BriefMetricCell(const MetricSummary& m) {
-  if (m.count == 0) return "—";
+  if (m.count == 0 || !std::isfinite(m.mean)) return "—";
   char buf[64];
-  std::snprintf(buf, sizeof buf, "%.3g ± %.2g", m.mean, m.std);
-  return m.nan_count > 0 ? std::string(buf) + " (n=" + std::to_string(m.count) + ")" : buf;
+  if (std::isfinite(m.std))
+    std::snprintf(buf, sizeof buf, "%.3g ± %.2g", m.mean, m.std);
+  else
+    std::snprintf(buf, sizeof buf, "%.3g", m.mean);
+  return Partial(m) ? std::string(buf) + " (n=" + std::to_string(m.count) + ")" : buf;
 }
 
 // A metric's name without its unit suffix ("forward_speed_error_m_s" -> "forward_speed_error"),
@@ -48,10 +59,9 @@ std::string BriefMetricName(const metrics::MetricInfo& info) {
 }
 
 std::string MetricCell(const MetricSummary& m) {
-  if (m.count == 0) return "—";
+  if (m.count == 0 || !std::isfinite(m.mean)) return "—";
   std::string cell = MeanStd(m.mean, m.std, DisplayDecimals(m.mean, m.std));
-  // values left out are part of the answer: say how many remained
-  if (m.nan_count > 0) cell += " (n=" + std::to_string(m.count) + ")";
+  if (Partial(m)) cell += " (n=" + std::to_string(m.count) + ")";
   return cell;
 }
 
@@ -127,7 +137,7 @@ void MarkdownReporter::OnAdd(const std::vector<AggregateRow>& rows, const std::s
   const size_t key_columns = header.size();
   if (shown_episodes) header.push_back("episodes");
   if (full) header.push_back("repeats");
-  header.push_back("survival (%)");
+  header.push_back(full ? "survival (%, ↑)" : "survival %↑");  // a terminal's is narrow
   header.push_back(std::to_string(ci_pct) + " % CI");
   if (full)
     for (const char* h : {"survived", "fell", "diverged", "error"}) header.push_back(h);
@@ -163,11 +173,9 @@ void MarkdownReporter::OnAdd(const std::vector<AggregateRow>& rows, const std::s
                (m.info.direction == metrics::Direction::kLowerIsBetter    ? " (lower is better)"
                 : m.info.direction == metrics::Direction::kHigherIsBetter ? " (higher is better)"
                                                                           : "");
-    out_ << "\nMean ± std over episodes: " << units << ".\n";
-    out_ << "\nMetrics average the episodes that survived or fell (a fallen one judged up to\n"
-            "its fall); those that diverged or ended in error count in survival only.\n";
+    out_ << "\nUnits: " << units << ".\n";
   }
-  out_ << "\n";
+  out_ << "\n" << kAggregationRule << "\n\n";
 }
 
 void MarkdownReporter::OnRecords(const std::vector<metrics::EpisodeRecord>& records) {

@@ -52,7 +52,68 @@ TEST(Aggregate, SurvivalIsMeanAndStdOverRepeats) {
 TEST(Aggregate, OneRepeatHasNoSpread) {
   const auto rows = GroupBy(Repeats({3}, 4), {});
   EXPECT_DOUBLE_EQ(rows.at(0).survival_mean_pct, 75.0);
-  EXPECT_EQ(rows.at(0).survival_std_pct, 0.0);
+  EXPECT_TRUE(std::isnan(rows.at(0).survival_std_pct));  // undefined, not 0
+}
+
+// Wilson's interval over the pooled episodes does not collapse at 0 % and 100 %.
+TEST(Aggregate, SurvivalIntervalIsWilsons) {
+  const auto all3 = GroupBy(Repeats({3}, 3), {}).at(0).survival_ci_pct;
+  EXPECT_NEAR(all3.low, 43.85, 0.01);
+  EXPECT_EQ(all3.high, 100.0);
+  const auto all500 = GroupBy(Repeats({500}, 500), {}).at(0).survival_ci_pct;
+  EXPECT_NEAR(all500.low, 99.24, 0.01);
+  const auto none = GroupBy(Repeats({0, 0}, 10), {}).at(0).survival_ci_pct;
+  EXPECT_EQ(none.low, 0.0);
+  EXPECT_NEAR(none.high, 16.11, 0.01);  // 0 of 20
+  // repeats pool: 9 + 8 + 10 of 30 is Wilson's 27 of 30
+  const auto pooled = GroupBy(Repeats({9, 8, 10}, 10), {}).at(0).survival_ci_pct;
+  EXPECT_NEAR(pooled.low, 74.38, 0.01);
+  EXPECT_NEAR(pooled.high, 96.54, 0.01);
+}
+
+// Tracking metrics are the survivors': a fallen episode's partial window stays out.
+TEST(Aggregate, MetricsAreTheSurvivors) {
+  std::vector<metrics::EpisodeRecord> records = {Episode(0, 0, "survived"),
+                                                 Episode(0, 1, "survived"), Episode(0, 2, "fell"),
+                                                 Episode(0, 3, "diverged")};
+  const double roll[] = {0.1, 0.2, 0.9, 50};
+  for (int i = 0; i < 4; ++i) {
+    records[i].metrics["base_roll_rms_rad"] = roll[i];
+    records[i].metrics["end_time_s"] = i < 2 ? 15 : 7;
+  }
+  const auto row = GroupBy(records, {}).at(0);
+  const MetricSummary* m = row.FindMetric("base_roll_rms_rad");
+  ASSERT_NE(m, nullptr);
+  EXPECT_EQ(m->count, 2);
+  EXPECT_EQ(m->fell_count, 1);
+  EXPECT_EQ(m->broken_count, 1);
+  EXPECT_DOUBLE_EQ(m->mean, 0.15);
+  const MetricSummary* end = row.FindMetric("end_time_s");  // every episode's
+  EXPECT_EQ(end->count, 4);
+  EXPECT_DOUBLE_EQ(end->mean, 11.0);
+}
+
+// Phases average on the circle; a category is not averaged.
+TEST(Aggregate, PhasesAreCircularAndCodesAreNotAveraged) {
+  std::vector<metrics::EpisodeRecord> records(3, Episode(0, 0, "survived"));
+  const double phase[] = {0.029, 0.038, 0.997};
+  const double code[] = {2, 2, 5};
+  for (int i = 0; i < 3; ++i) {
+    records[i].metrics["phase_offset_hr_cycle"] = phase[i];
+    records[i].metrics["gait_code"] = code[i];
+  }
+  const auto row = GroupBy(records, {}).at(0);
+  const MetricSummary* p = row.FindMetric("phase_offset_hr_cycle");
+  EXPECT_NEAR(p->mean, 0.0213, 1e-4);  // the linear mean would be 0.355
+  EXPECT_NEAR(p->std, 0.0176, 1e-4);
+  EXPECT_TRUE(std::isnan(p->median));
+  EXPECT_LE(p->mean_ci.low, p->mean);  // an interval around 0.021, past 0 on its low side
+  EXPECT_GE(p->mean_ci.high, p->mean);
+  EXPECT_LT(p->mean_ci.low, 0.0);
+  const MetricSummary* g = row.FindMetric("gait_code");
+  EXPECT_EQ(g->count, 3);
+  EXPECT_TRUE(std::isnan(g->mean));
+  EXPECT_TRUE(std::isnan(g->std));
 }
 
 TEST(Aggregate, EveryStatusIsCountedAndOnlySurvivalSurvives) {
@@ -94,7 +155,7 @@ TEST(Aggregate, NanMetricsAreExcludedAndCounted) {
 }
 
 TEST(Aggregate, AllNanMetricHasNoStatistics) {
-  std::vector<metrics::EpisodeRecord> records(2, Episode(0, 0, "fell"));
+  std::vector<metrics::EpisodeRecord> records(2, Episode(0, 0, "survived"));
   for (auto& r : records) r.metrics["slip_pct"] = kNaN;
   const auto m = GroupBy(records, {}).at(0).metrics.at(0);
   EXPECT_EQ(m.info.name, "slip_pct");  // found in the records when no list is given

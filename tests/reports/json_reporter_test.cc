@@ -39,9 +39,11 @@ TEST(JsonReporter, StableKeyOrderAndNullForNaN) {
   const auto& solo8 = j["tables"][0]["groups"][0];
   EXPECT_EQ(solo8["keys"]["robot"], "solo8");
   EXPECT_EQ(solo8["status"]["fell"], 2);
-  // the two falls have no slip; the diverged episode's is left out, counted apart
-  EXPECT_EQ(solo8["metrics"]["slip_pct"]["nan_count"], 2);
+  // the metrics are the survivors': the two falls and the diverged episode are counted apart
+  EXPECT_EQ(solo8["metrics"]["slip_pct"]["nan_count"], 0);
+  EXPECT_EQ(solo8["metrics"]["slip_pct"]["fell_count"], 2);
   EXPECT_EQ(solo8["metrics"]["slip_pct"]["broken_count"], 1);
+  EXPECT_EQ(j["tables"][0]["aggregation_rule"], kAggregationRule);
   EXPECT_EQ(solo8["metrics"]["yaw_rate_mae_rad_s"]["direction"], "lower");
   EXPECT_EQ(j["tables"][0]["bootstrap"]["resamples"], kDefaultBootstrapResamples);
 }
