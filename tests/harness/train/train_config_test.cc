@@ -215,7 +215,7 @@ TEST(TrainConfig, ShippedConfigsMadeTheirPoliciesAndKeepTheirParents) {
     }
   }
   EXPECT_EQ(with_parent, 5);       // solo9 trot and leap, solo8 leap, solo8 and solo9 crawl
-  EXPECT_EQ(with_grandparent, 1);  // solo8 crawl's parent is a fine-tune too
+  EXPECT_EQ(with_grandparent, 2);  // the solo8 and solo9 crawls' parents are fine-tunes too
 }
 
 }  // namespace
