@@ -20,19 +20,27 @@ TEST(Termination, StandingRobotKeepsRunning) {
   for (int k = 0; k < 50; ++k) EXPECT_FALSE(sim.ControlStep(sim.HoldDefaultPose()).done());
 }
 
-TEST(Termination, BaseOnTheGroundIsAFall) {
-  // dropped upside down from 0.3 m: the base lands on the ground
-  const RobotModel model = LoadRobotModel(kRobots, "solo8");
-  Simulation sim(model, SimulationSpec{}, 1);
+// Puts the robot at rest in its default pose, its root at height z_m rolled by roll_rad, and
+// holds that pose for up to `steps` control steps or until an episode rule fires.
+Termination DropInDefaultPose(Simulation& sim, double z_m, double roll_rad, int steps) {
+  const RobotModel& model = sim.world().model();
   Eigen::Isometry3d X_WR = Eigen::Isometry3d::Identity();
-  X_WR.translation() = Eigen::Vector3d(0, 0, 0.3);
-  X_WR.rotate(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()));
+  X_WR.translation() = Eigen::Vector3d(0, 0, z_m);
+  X_WR.rotate(Eigen::AngleAxisd(roll_rad, Eigen::Vector3d::UnitX()));
   Eigen::VectorXd q(model.num_dofs());
   for (int j = 0; j < model.num_dofs(); ++j) q[j] = model.joints[j].default_rad;
   sim.world().Reset(X_WR, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), q,
                     Eigen::VectorXd::Zero(model.num_dofs()));
   Termination t;
-  for (int k = 0; k < 100 && !t.done(); ++k) t = sim.ControlStep(sim.HoldDefaultPose());
+  for (int k = 0; k < steps && !t.done(); ++k) t = sim.ControlStep(sim.HoldDefaultPose());
+  return t;
+}
+
+TEST(Termination, BaseOnTheGroundIsAFall) {
+  // dropped upside down from 0.3 m: the base lands on the ground
+  const RobotModel model = LoadRobotModel(kRobots, "solo8");
+  Simulation sim(model, SimulationSpec{}, 1);
+  const Termination t = DropInDefaultPose(sim, 0.3, M_PI, 100);
   ASSERT_EQ(t.status, EpisodeStatus::kFell);
   EXPECT_EQ(t.reason.rfind("base_link ground contact", 0), 0u) << t.reason;
 }
@@ -48,17 +56,8 @@ TEST(Termination, ContactSetChoosesTheLinks) {
     SimulationSpec spec;
     spec.termination.contacts = set;
     Simulation sim(model, spec, 1);
-    // the default pose, rolled onto its left side, dropped from just above the ground
-    Eigen::Isometry3d X_WR = Eigen::Isometry3d::Identity();
-    X_WR.translation() = Eigen::Vector3d(0, 0, 0.16);
-    X_WR.rotate(Eigen::AngleAxisd(-M_PI / 2, Eigen::Vector3d::UnitX()));
-    Eigen::VectorXd q(model.num_dofs());
-    for (int j = 0; j < model.num_dofs(); ++j) q[j] = model.joints[j].default_rad;
-    sim.world().Reset(X_WR, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), q,
-                      Eigen::VectorXd::Zero(model.num_dofs()));
-    Termination t;
-    for (int k = 0; k < 25 && !t.done(); ++k) t = sim.ControlStep(sim.HoldDefaultPose());
-    return t;
+    // rolled onto its left side, dropped from just above the ground
+    return DropInDefaultPose(sim, 0.16, -M_PI / 2, 25);
   };
   const Termination upper = run("base_and_upper_legs");
   ASSERT_EQ(upper.status, EpisodeStatus::kFell);
