@@ -183,7 +183,6 @@ class SpecReader {
           ContactSet(links, lp, sets[name]);
       });
     }
-    spec_.termination_contact_links = sets["base"];
   }
 
   static bool IsSetName(const std::string& name) {

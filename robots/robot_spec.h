@@ -67,7 +67,6 @@ struct RobotSpec {
   double standing_kp_Nm_per_rad = 0;  // PD gains that hold the default pose (stand checks)
   double standing_kd_Nm_s_per_rad = 0;
   std::vector<FootSpec> feet;                          // in leg order FL, FR, HL, HR
-  std::vector<std::string> termination_contact_links;  // the "base" set below
   // Named sets of links whose ground contact ends an episode, the scenario choosing one
   // (termination.contacts): "base" always, "base_and_upper_legs" for legged_gym's solo8 setup.
   std::map<std::string, std::vector<std::string>> termination_contact_sets;

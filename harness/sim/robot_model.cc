@@ -323,12 +323,11 @@ RobotModel BuildRobotModel(const robots::RobotSpec& spec) {
   AddJoints(spec, file, model);
   for (const auto& f : spec.feet)
     model.foot_links.push_back(SpecLinkIndex(model, f.link, "foot", file));
-  for (const auto& t : spec.termination_contact_links)
-    model.termination_links.push_back(SpecLinkIndex(model, t, "termination contact", file));
-  for (const auto& [name, links] : spec.termination_contact_sets)
-    for (const auto& t : links)
-      model.termination_sets[name].push_back(SpecLinkIndex(model, t, "termination contact", file));
-  model.termination_sets.try_emplace("base", model.termination_links);
+  model.termination_sets["base"];  // always there, empty when robot.json lists none
+  for (const auto& [name, links] : spec.termination_contact_sets) {
+    std::vector<int>& set = model.termination_sets[name];
+    for (const auto& t : links) set.push_back(SpecLinkIndex(model, t, "termination contact", file));
+  }
   return model;
 }
 

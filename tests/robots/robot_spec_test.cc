@@ -88,7 +88,8 @@ TEST(ShippedRobotsTest, Solo9HasFixedAndFreeWaistVariants) {
   EXPECT_EQ(spec.joint_order[4], "waist");
   EXPECT_NEAR(spec.actuators.at("waist").TorqueLimit(), 5.2539, 1e-4);
   EXPECT_EQ(spec.actuators.at("waist").motors, 2);
-  EXPECT_EQ(spec.termination_contact_links, (std::vector<std::string>{"base_front", "base_rear"}));
+  EXPECT_EQ(spec.termination_contact_sets.at("base"),
+            (std::vector<std::string>{"base_front", "base_rear"}));
   try {
     spec.Variant("floppy");
     FAIL() << "no exception";
@@ -251,7 +252,6 @@ TEST_F(RobotSpecFileTest, TerminationContactSets) {
   Write("robot.json", kTinyJson);
   const RobotSpec single = LoadRobotSpec(dir_ / "robot.json");
   EXPECT_EQ(single.termination_contact_sets.at("base"), (std::vector<std::string>{"base_link"}));
-  EXPECT_EQ(single.termination_contact_links, (std::vector<std::string>{"base_link"}));
 
   Json j = Tiny();
   j["termination_contacts"] = {{"base", {"base_link"}}, {"base_and_foot", {"base_link", "foot"}}};

@@ -51,7 +51,7 @@ TEST(Termination, BaseOnTheGroundIsAFall) {
 TEST(Termination, ContactSetChoosesTheLinks) {
   const RobotModel model = LoadRobotModel(kRobots, "solo8");
   ASSERT_EQ(model.termination_sets.at("base_and_upper_legs").size(), 5u);
-  ASSERT_EQ(model.termination_sets.at("base"), model.termination_links);
+  ASSERT_EQ(model.termination_sets.at("base"), (std::vector<int>{0}));  // base_link
   const auto run = [&](const std::string& set) {
     SimulationSpec spec;
     spec.termination.contacts = set;
