@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 #include <string>
@@ -63,49 +64,63 @@ double Period(const std::vector<double>& t_s, const std::array<std::vector<size_
   return Mean(near);
 }
 
-// Circular mean of (t − nearest reference touchdown) / period over the foot's touchdowns.
-double PhaseOffset(const std::vector<double>& foot_t, const std::vector<double>& ref_t,
-                   double period_s) {
-  if (foot_t.empty() || ref_t.empty() || !(period_s > 0)) return kNaN;
+// Circular mean of the foot's touchdown phases within the reference foot's strides: a
+// touchdown at t in [ref_k, ref_k+1) has phase (t − ref_k) / (ref_k+1 − ref_k). Local, so
+// neither an error in the period nor stride-to-stride variation accumulates, and free of
+// ties: every t has exactly one bracketing stride.
+double PhaseOffset(const std::vector<double>& foot_t, const std::vector<double>& ref_t) {
   double sum_cos = 0, sum_sin = 0;
+  int n = 0;
   for (double t : foot_t) {
-    const auto after = std::lower_bound(ref_t.begin(), ref_t.end(), t);
-    double nearest = after == ref_t.end() ? ref_t.back() : *after;
-    if (after != ref_t.begin() && std::abs(t - *(after - 1)) < std::abs(t - nearest)) {
-      nearest = *(after - 1);
-    }
-    const double angle = 2 * std::numbers::pi * (t - nearest) / period_s;
+    const auto after = std::upper_bound(ref_t.begin(), ref_t.end(), t);
+    if (after == ref_t.begin() || after == ref_t.end()) continue;  // outside FL's strides
+    const double before = *(after - 1);
+    const double angle = 2 * std::numbers::pi * (t - before) / (*after - before);
     sum_cos += std::cos(angle);
     sum_sin += std::sin(angle);
+    ++n;
   }
+  if (n == 0) return kNaN;
   const double cycles = std::atan2(sum_sin, sum_cos) / (2 * std::numbers::pi);
   return cycles < 0 ? cycles + 1 : cycles;
 }
 
-// Distance between two phases on the unit circle of cycles, in [0, 0.5].
-double PhaseDistance(double a, double b) {
-  const double d = std::fmod(std::abs(a - b), 1.0);
-  return std::min(d, 1 - d);
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+double Wrap01(double x) { return x - std::floor(x); }
+
+// Pearson's r of two 0/1 series; NaN when either never changes.
+double Correlation(const std::vector<bool>& a, const std::vector<bool>& b) {
+  const double n = static_cast<double>(a.size());
+  double sa = 0, sb = 0, sab = 0;
+  for (size_t i = 0; i < a.size(); ++i) {
+    sa += a[i];
+    sb += b[i];
+    sab += a[i] && b[i];
+  }
+  const double pa = sa / n, pb = sb / n;
+  const double var = pa * (1 - pa) * pb * (1 - pb);
+  if (!(var > 0)) return kNaN;
+  return (sab / n - pa * pb) / std::sqrt(var);
 }
 
-bool Matches(const FootArray& offset, const FootArray& pattern, double tol) {
-  for (int k = 0; k < kNumFeet; ++k) {
-    if (!(PhaseDistance(offset[k], pattern[k]) <= tol)) return false;
-  }
-  return true;
+// A group's separation: its weaker pair minus the strongest pair outside it.
+double Separation(const PairArray& r, int first_pair) {
+  const double inside = std::min(r[first_pair], r[first_pair + 1]);
+  double outside = -kInfinity;
+  for (int p = 0; p < kNumPairs; ++p)
+    if (p != first_pair && p != first_pair + 1) outside = std::max(outside, r[p]);
+  return inside - outside;
 }
 
-// Each foot a quarter cycle from the others: rounding to quarters hits all four.
-bool IsFourBeat(const FootArray& offset, double tol) {
-  std::array<bool, 4> taken{};
-  for (double phase : offset) {
-    if (!std::isfinite(phase)) return false;
-    const double quarters = std::round(phase * 4);
-    const int q = static_cast<int>(quarters) % 4;
-    if (!(PhaseDistance(phase, quarters / 4) <= tol) || taken[q]) return false;
-    taken[q] = true;
+// Length of the overlap of stance arcs [a, a + da) and [b, b + db) on the unit circle.
+double ArcOverlap(double a, double da, double b, double db) {
+  double overlap = 0;
+  for (int shift = -1; shift <= 1; ++shift) {
+    const double lo = std::max(a, b + shift), hi = std::min(a + da, b + db + shift);
+    overlap += std::max(0.0, hi - lo);
   }
-  return true;
+  return overlap;
 }
 
 }  // namespace
@@ -146,18 +161,43 @@ GaitType ExpectedGaitType(const std::string& name) {
 }
 
 GaitType ClassifyGait(const FootArray& duty_factor, const FootArray& phase_offset_cycle,
-                      const GaitOptions& options) {
-  const double tol = options.phase_tolerance_cycle;
-  //                                          FL   FR   HL   HR
-  if (Matches(phase_offset_cycle, FootArray{0.0, 0.5, 0.5, 0.0}, tol)) return GaitType::kTrot;
-  if (Matches(phase_offset_cycle, FootArray{0.0, 0.0, 0.5, 0.5}, tol)) return GaitType::kBound;
-  if (Matches(phase_offset_cycle, FootArray{0.0, 0.5, 0.0, 0.5}, tol)) return GaitType::kPace;
-  if (Matches(phase_offset_cycle, FootArray{0.0, 0.0, 0.0, 0.0}, tol)) return GaitType::kPronk;
-  const double mean_duty = (duty_factor[0] + duty_factor[1] + duty_factor[2] + duty_factor[3]) / 4;
-  if (IsFourBeat(phase_offset_cycle, tol) && mean_duty > options.walk_min_duty_factor) {
-    return GaitType::kWalk;
+                      const PairArray& r, const GaitOptions& options) {
+  for (double x : r)
+    if (!std::isfinite(x)) return GaitType::kUnknown;
+  if (*std::min_element(r.begin(), r.end()) >= options.pronk_min_correlation)
+    return GaitType::kPronk;
+  // groups by their first pair in kFootPairs
+  constexpr int kTransverse = 0, kLateral = 2, kDiagonal = 4;
+  const double transverse = Separation(r, kTransverse), lateral = Separation(r, kLateral),
+               diagonal = Separation(r, kDiagonal);
+  if (diagonal >= options.min_two_beat_separation) return GaitType::kTrot;
+  if (transverse >= options.min_two_beat_separation) return GaitType::kBound;
+  if (lateral >= options.min_two_beat_separation) return GaitType::kPace;
+  if (std::max({transverse, lateral, diagonal}) > options.max_walk_separation)
+    return GaitType::kUnknown;
+  // four beats: every foot mostly down, the touchdowns apart
+  FootArray phase;
+  for (int k = 0; k < kNumFeet; ++k) {
+    if (!(duty_factor[k] > options.walk_min_duty_factor) || !std::isfinite(phase_offset_cycle[k]))
+      return GaitType::kUnknown;
+    phase[k] = Wrap01(phase_offset_cycle[k]);
   }
-  return GaitType::kUnknown;
+  std::sort(phase.begin(), phase.end());
+  double smallest_gap = 1.0 - phase[3] + phase[0];
+  for (int k = 0; k + 1 < kNumFeet; ++k)
+    smallest_gap = std::min(smallest_gap, phase[k + 1] - phase[k]);
+  return smallest_gap >= options.min_beat_gap_cycle ? GaitType::kWalk : GaitType::kUnknown;
+}
+
+PairArray IdealPairCorrelations(const FootArray& duty, const FootArray& offset) {
+  PairArray r;
+  for (int p = 0; p < kNumPairs; ++p) {
+    const int a = kFootPairs[p][0], b = kFootPairs[p][1];
+    const double both = ArcOverlap(Wrap01(offset[a]), duty[a], Wrap01(offset[b]), duty[b]);
+    const double var = duty[a] * (1 - duty[a]) * duty[b] * (1 - duty[b]);
+    r[p] = var > 0 ? (both - duty[a] * duty[b]) / std::sqrt(var) : kNaN;
+  }
+  return r;
 }
 
 GaitPattern AnalyzeContacts(const std::vector<double>& t_s,
@@ -194,10 +234,13 @@ GaitPattern AnalyzeContacts(const std::vector<double>& t_s,
     for (size_t i : td[k]) td_t[k].push_back(t_s[i]);
   }
   for (int k = 0; k < kNumFeet; ++k) {
-    pattern.phase_offset_cycle[k] = PhaseOffset(td_t[k], td_t[0], pattern.period_s);
+    pattern.phase_offset_cycle[k] = PhaseOffset(td_t[k], td_t[0]);
   }
-  if (!td_t[0].empty()) pattern.phase_offset_cycle[0] = 0;
-  pattern.type = ClassifyGait(pattern.duty_factor, pattern.phase_offset_cycle, options);
+  if (td_t[0].size() >= 2) pattern.phase_offset_cycle[0] = 0;
+  for (int p = 0; p < kNumPairs; ++p)
+    pattern.pair_correlation[p] = Correlation(c[kFootPairs[p][0]], c[kFootPairs[p][1]]);
+  pattern.type = ClassifyGait(pattern.duty_factor, pattern.phase_offset_cycle,
+                              pattern.pair_correlation, options);
   return pattern;
 }
 

@@ -1,15 +1,29 @@
 // Gait: the contact pattern of the four feet over the steady window.
 //
 // Duty factor per foot (fraction of a cycle in contact), the gait period (touchdown to
-// touchdown of the same foot), each foot's touchdown phase relative to FL, and a label:
-//   stand  no foot leaves the ground;
-//   trot   diagonal pairs in phase (FL+HR, FR+HL), the pairs half a cycle apart;
-//   bound  front pair and hind pair each in phase, half a cycle apart (the paper's "leap");
-//   pace   lateral pairs in phase (FL+HL, FR+HR), half a cycle apart;
-//   pronk  all four in phase;
-//   walk   four-beat: the feet a quarter cycle apart in some order, mean duty factor > 0.5
-//          (the paper's "crawl");
-//   unknown anything else (also: a foot that never touches down, or never lifts while others do).
+// touchdown of the same foot), each foot's touchdown phase relative to FL, the correlation of
+// each pair of feet's contact flags, and a label.
+//
+// The label rests on the contact cross-correlation of the six foot pairs at zero lag (Pearson's
+// r of the two feet's 0/1 contact flags over the window): feet that land and lift together
+// correlate near +1, feet in opposite phase near −1, feet a quarter cycle apart in a walk near
+// −1/3. The pairs fall in three groups: transverse (FL+FR, HL+HR), lateral (FL+HL, FR+HR) and
+// diagonal (FL+HR, FR+HL). A group stands out by its separation, the smaller correlation of its
+// two pairs minus the largest of the four other pairs. Then:
+//   stand   no foot leaves the ground;
+//   pronk   every pair correlates at pronk_min_correlation or more;
+//   trot    the diagonal group stands out by min_two_beat_separation or more;
+//   bound   the transverse group does (the paper's "leap"), whatever the lag front to hind;
+//   pace    the lateral group does;
+//   walk    no group stands out by more than max_walk_separation, every foot is on the ground
+//           more than walk_min_duty_factor of its cycle, and no two touchdowns are closer than
+//           min_beat_gap_cycle (four beats, in any order: the paper's "crawl");
+//   unknown anything else: a pattern between two and four beats, a disturbed trot whose front
+//           feet barely touch down, a foot that never lands or never lifts while others do.
+// Correlations use whole stances rather than touchdown instants, so a foot landing a control
+// step early or late moves them little, and no tie between touchdowns decides anything. The
+// two-beat and walk bands leave a gap of separations between them, so no rounding turns one
+// gait into another: at worst it turns a gait into unknown.
 // The metrics map carries the label as gait_code (GaitType's value); ToString(GaitTypeFromCode(
 // code)) gives the label back.
 #pragma once
@@ -53,10 +67,30 @@ struct GaitOptions {
   // Contact or swing runs shorter than this many samples, between two longer ones, are contact
   // chatter and are merged into their neighbours.
   int min_run_samples = 2;
-  // How far, in cycles, each foot's phase may be from a pattern's and still match it.
-  double phase_tolerance_cycle = 0.1;
-  double walk_min_duty_factor = 0.5;  // a four-beat gait with less is not a walk
+  // Two beats: the group's separation at least this. The shipped trots reach 0.2 and more,
+  // with hind feet landing up to 0.15 cycle early.
+  double min_two_beat_separation = 0.15;
+  // Walk: no group's separation above this (below the two-beat band: the gap between the two
+  // is unknown) ...
+  double max_walk_separation = 0.1;
+  // ... every foot's duty factor above this (each foot on the ground more than half its cycle:
+  // the walking gaits' definition; a trot's front feet that only touch down do not walk) ...
+  double walk_min_duty_factor = 0.5;
+  // ... and no two touchdowns closer than this, in cycles (two control steps at a 0.35 s
+  // period: what 50 Hz contact flags can tell apart).
+  double min_beat_gap_cycle = 0.1;
+  // Pronk: every pair at least this correlated.
+  double pronk_min_correlation = 0.25;
 };
+
+// The six foot pairs, in the order of GaitPattern::pair_correlation: transverse FL+FR, HL+HR;
+// lateral FL+HL, FR+HR; diagonal FL+HR, FR+HL (indices into kFootOrder).
+inline constexpr int kNumPairs = 6;
+inline constexpr std::array<std::array<int, 2>, kNumPairs> kFootPairs = {
+    {{0, 1}, {2, 3}, {0, 2}, {1, 3}, {0, 3}, {1, 2}}};
+using PairArray = std::array<double, kNumPairs>;
+
+inline constexpr double kNaNPair = std::numeric_limits<double>::quiet_NaN();
 
 struct GaitPattern {
   bool analyzed = false;  // false when the window held fewer than kMinWindowSamples samples
@@ -67,8 +101,12 @@ struct GaitPattern {
   // Fraction of samples in contact, counted between the foot's first and last touchdown (whole
   // cycles) when it has two, else over the whole window.
   FootArray duty_factor = kNanFeet;
-  // Circular mean, over the foot's touchdowns, of (t − nearest FL touchdown) / period, in
-  // cycles [0, 1); FL's is 0. NaN when FL or the foot never touches down.
+  // Pearson's r of each pair's debounced contact flags over the window, kFootPairs' order;
+  // NaN for a pair with a foot whose flags never change.
+  PairArray pair_correlation = {kNaNPair, kNaNPair, kNaNPair, kNaNPair, kNaNPair, kNaNPair};
+  // Circular mean, over the foot's touchdowns, of its phase within the FL stride holding it:
+  // (t − FL touchdown before) / (FL touchdown after − FL touchdown before), in cycles [0, 1);
+  // FL's is 0. NaN when no touchdown of the foot falls between two of FL's.
   FootArray phase_offset_cycle = kNanFeet;
 };
 
@@ -78,10 +116,15 @@ GaitPattern AnalyzeContacts(const std::vector<double>& t_s,
                             const std::array<std::vector<bool>, kNumFeet>& contact,
                             const GaitOptions& options = {});
 
-// The label for given duty factors and phase offsets (stand is told from contacts, in
-// AnalyzeContacts, not here).
+// The label for given duty factors, phase offsets and pair correlations (stand is told from
+// contacts, in AnalyzeContacts, not here). A NaN correlation: unknown.
 GaitType ClassifyGait(const FootArray& duty_factor, const FootArray& phase_offset_cycle,
-                      const GaitOptions& options = {});
+                      const PairArray& pair_correlation, const GaitOptions& options = {});
+
+// The pair correlations of ideal square contact waves: foot k in contact from phase
+// offset[k] for duty[k] of every cycle. What a clean gait's contacts give; tests and examples
+// build patterns from it.
+PairArray IdealPairCorrelations(const FootArray& duty, const FootArray& offset);
 
 // AnalyzeContacts over the steady window [steady_start_s, end]; not analyzed when the samples
 // carry no contact flags at all. Throws std::invalid_argument when foot_names (if given) lacks

@@ -19,7 +19,10 @@ struct TrajectorySample {
   Eigen::Quaterniond q_WR = Eigen::Quaterniond::Identity();  // root orientation
   Eigen::Vector3d v_WB_W = Eigen::Vector3d::Zero();          // base linear velocity, world, m/s
   Eigen::Vector3d w_WB_W = Eigen::Vector3d::Zero();          // base angular velocity, world, rad/s
-  Eigen::VectorXd q, dq, tau;           // joints in joint order: rad, rad/s, drive torque N·m
+  Eigen::VectorXd q, dq, tau;  // joints in joint order: rad, rad/s, drive torque N·m
+  // The drives' work since the episode began, Σ|τ·Δq| summed at the physics rate, J; energy
+  // metrics take differences of it, so work between control steps is not lost.
+  double drive_work_j = 0;
   std::vector<bool> foot_contact;       // per foot (FL, FR, HL, HR)
   std::vector<Eigen::Vector3d> p_WF;    // foot centres, m
   std::vector<Eigen::Vector3d> v_WF_W;  // foot centre velocities, m/s

@@ -4,7 +4,10 @@
 #include <Eigen/QR>
 #include <Eigen/SVD>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
+#include "metrics/tracking.h"
 #include "metrics/window.h"
 
 namespace solobench::metrics {
@@ -163,28 +166,33 @@ std::vector<Eigen::Vector2d> BasePathXY(std::span<const TrajectorySample> sample
   return path;
 }
 
-TurningMetrics ComputeTurning(const Trajectory& trajectory, double steady_start_s) {
-  const std::vector<Eigen::Vector2d> path = BasePathXY(SteadyWindow(trajectory, steady_start_s));
+TurningMetrics AnalyzeTurn(const std::vector<Eigen::Vector2d>& path_W,
+                           const std::vector<double>& heading_rad) {
+  if (heading_rad.size() != path_W.size())
+    throw std::invalid_argument("AnalyzeTurn: " + std::to_string(heading_rad.size()) +
+                                " headings for " + std::to_string(path_W.size()) + " points");
   TurningMetrics m;
+  if (path_W.size() < 3) return m;
   // a robot that stands or sways traces millimetres of noise: a circle through it says nothing
   double length = 0;
-  for (size_t i = 0; i + 1 < path.size(); ++i) length += (path[i + 1] - path[i]).norm();
+  for (size_t i = 0; i + 1 < path_W.size(); ++i) length += (path_W[i + 1] - path_W[i]).norm();
   if (length < kMinTurningPathLength_m) return m;
-  m.fit = FitCircle(path);
-  m.radius_m = m.fit.radius_m;
+  m.path_length_m = length;
+  m.swept_angle_rad = heading_rad.back() - heading_rad.front();
+  m.curvature_1_m = m.swept_angle_rad / length;
+  const bool turned = std::abs(m.swept_angle_rad) >= kMinSweptAngle_rad;
+  if (turned) m.radius_path_m = length / std::abs(m.swept_angle_rad);
+  m.fit = FitCircle(path_W);
   m.fit_rms_m = m.fit.rms_residual_m;
-  if (m.fit.straight) {
-    m.curvature_1_m = 0;
-  } else if (std::isfinite(m.fit.radius_m)) {
-    // which way round the centre the path goes: the sign of the summed cross products
-    double turn = 0;
-    for (size_t i = 0; i + 1 < path.size(); ++i) {
-      const Eigen::Vector2d arm = path[i] - m.fit.center_W, step = path[i + 1] - path[i];
-      turn += arm.x() * step.y() - arm.y() * step.x();
-    }
-    m.curvature_1_m = (turn >= 0 ? 1.0 : -1.0) / m.fit.radius_m;
-  }
+  m.circle = turned && !m.fit.straight && std::isfinite(m.fit.radius_m) &&
+             m.fit.rms_residual_m <= kMaxFitResidualRatio * m.fit.radius_m;
+  if (m.circle) m.radius_m = m.fit.radius_m;
   return m;
+}
+
+TurningMetrics ComputeTurning(const Trajectory& trajectory, double steady_start_s) {
+  const auto window = SteadyWindow(trajectory, steady_start_s);
+  return AnalyzeTurn(BasePathXY(window), UnwrappedHeading(window));
 }
 
 }  // namespace solobench::metrics

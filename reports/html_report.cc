@@ -232,7 +232,7 @@ std::vector<fs::path> CopyRenders(const fs::path& results_dir, const fs::path& h
 // "Results": one table per grouping of the request (by default scenario, robot, variant, gait,
 // condition).
 void Tables(std::ostream& out, const std::vector<metrics::EpisodeRecord>& records,
-            const HtmlReportRequest& request, int failed) {
+            const RunContext& context, const HtmlReportRequest& request, int failed) {
   std::vector<metrics::MetricInfo> infos;
   for (const auto& name : request.metrics)
     if (const auto* m = metrics::FindMetric(name)) infos.push_back(*m);
@@ -240,6 +240,8 @@ void Tables(std::ostream& out, const std::vector<metrics::EpisodeRecord>& record
   if (groupings.empty()) groupings = {{"scenario", "robot", "variant", "gait", "condition_label"}};
   out << "<h2 id=\"tables\">Results</h2>\n<p class=\"note\">" << records.size() << " episodes, "
       << failed << " did not survive. " << kAggregationRule << "</p>\n";
+  for (const auto& note : TableNotes(context))
+    out << "<p class=\"note\">Note (" << HtmlEscape(note) << ")</p>\n";
   for (const auto& g : groupings) {
     AggregateOptions options;
     options.group_by = g;
@@ -315,7 +317,7 @@ HtmlReport WriteHtmlReport(const std::vector<metrics::EpisodeRecord>& records,
       << "</style>\n</head>\n<body>\n<h1>" << HtmlEscape(request.heading) << "</h1>\n";
   out << "<h2 id=\"provenance\">Provenance</h2>\n";
   Provenance(out, context, request.run_provenance);
-  Tables(out, records, request, failed);
+  Tables(out, records, context, request, failed);
   if (!report.plots.empty()) {
     out << "<h2 id=\"plots\">Plots</h2>\n<p class=\"note\">Each figure's data (.dat) and gnuplot "
         << "script (.gp) are beside it in plots/; edit the script and run gnuplot to "

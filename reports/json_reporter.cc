@@ -53,6 +53,7 @@ ordered_json ToJson(const RunContext& c) {
     if (!s.summary_metrics.empty()) e["summary_metrics"] = s.summary_metrics;
     if (!s.paper_table.empty()) e["paper_table"] = s.paper_table;
     if (!s.paper_terrain.empty()) e["paper_terrain"] = s.paper_terrain;
+    if (!s.table_note.empty()) e["table_note"] = s.table_note;
     j["scenarios"].push_back(e);
   }
   j["seeds"] = c.seeds;
@@ -74,7 +75,8 @@ RunContext ContextFromJson(const nlohmann::json& j) {
     for (const auto& s : j["scenarios"])
       c.scenarios.push_back({s.value("name", ""), s.value("hash", ""),
                              s.value("summary_metrics", std::vector<std::string>{}),
-                             s.value("paper_table", ""), s.value("paper_terrain", "")});
+                             s.value("paper_table", ""), s.value("paper_terrain", ""),
+                             s.value("table_note", "")});
   if (j.contains("seeds")) c.seeds = j["seeds"].get<std::vector<uint64_t>>();
   return c;
 }

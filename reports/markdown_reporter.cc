@@ -77,6 +77,7 @@ std::string MarkdownMetricHeader(const metrics::MetricInfo& info) {
 }
 
 void MarkdownReporter::OnBegin(const RunContext& c) {
+  notes_ = TableNotes(c);
   out_ << "# " << options_.heading << "\n\n";
   if (!options_.provenance) return;
   out_ << "- solobench " << c.solobench_version << ", commit " << c.git_commit
@@ -176,6 +177,7 @@ void MarkdownReporter::OnAdd(const std::vector<AggregateRow>& rows, const std::s
     out_ << "\nUnits: " << units << ".\n";
   }
   out_ << "\n" << kAggregationRule << "\n\n";
+  for (const auto& note : notes_) out_ << "Note (" << note << ")\n\n";
 }
 
 void MarkdownReporter::OnRecords(const std::vector<metrics::EpisodeRecord>& records) {

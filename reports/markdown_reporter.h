@@ -31,6 +31,7 @@ class MarkdownReporter : public Reporter {
  private:
   std::ostream& out_;
   MarkdownOptions options_;
+  std::vector<std::string> notes_;  // the scenarios' table notes (TableNotes)
 };
 
 // "yaw_rate_mae_rad_s (rad/s, ↓)": the unit, and an arrow saying which way is better.

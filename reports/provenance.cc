@@ -131,4 +131,11 @@ RunContext CollectProvenance(const std::string& source_dir,
   return context;
 }
 
+std::vector<std::string> TableNotes(const RunContext& context) {
+  std::vector<std::string> notes;
+  for (const auto& s : context.scenarios)
+    if (!s.table_note.empty()) notes.push_back(s.name + ": " + s.table_note);
+  return notes;
+}
+
 }  // namespace solobench::reports

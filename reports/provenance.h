@@ -20,6 +20,7 @@ struct ScenarioInfo {
   std::vector<std::string> summary_metrics;  // the printed table's metrics; empty: the default
   std::string paper_table;                   // "II", "III" or "" (paper_tables.tex)
   std::string paper_terrain;                 // Table II: the terrain column its groups fill
+  std::string table_note;                    // printed under its tables; "" for none
 };
 
 struct RunContext {
@@ -35,6 +36,10 @@ struct RunContext {
   std::vector<uint64_t> seeds;  // the runs' base seeds
   int schema_version = kReportSchemaVersion;
 };
+
+// The scenarios' table notes, "name: note", in the context's order; the scenarios without
+// one are left out.
+std::vector<std::string> TableNotes(const RunContext& context);
 
 // Fills what the process can know by itself: version and build type from the compile
 // definitions SOLOBENCH_VERSION and SOLOBENCH_BUILD_TYPE when the build defines them (else

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <numbers>
 
+#include "metrics/tracking.h"
 #include "metrics/turning.h"
 
 namespace solobench::reports::detail {
@@ -82,22 +83,31 @@ Figure BasePathFigure(const std::vector<TrajectorySeries>& series, double steady
     }
     const int colour = static_cast<int>(f.series.size()) + 1;
     const int path = BeginBlock(f, s.label + " path (x_m y_m)");
+    const auto* yaw = Column(s.table, "yaw_rad");
     std::vector<Eigen::Vector2d> window;
+    std::vector<double> heading;
     for (size_t k = 0; k < t->size(); ++k) {
       f.data << Num((*x)[k]) << " " << Num((*y)[k]) << "\n";
       xs.push_back((*x)[k]);
       ys.push_back((*y)[k]);
-      if ((*t)[k] >= steady_start_s && std::isfinite((*x)[k]) && std::isfinite((*y)[k]))
+      if ((*t)[k] >= steady_start_s && std::isfinite((*x)[k]) && std::isfinite((*y)[k])) {
         window.emplace_back((*x)[k], (*y)[k]);
+        // the CSV's ZYX yaw is the heading (the base x axis projected on the ground)
+        heading.push_back(yaw && k < yaw->size() ? (*yaw)[k] : 0.0);
+      }
     }
-    // as metrics::ComputeTurning: a path shorter than kMinTurningPathLength_m is sway, not a turn
-    double length_m = 0;
-    for (size_t k = 1; k < window.size(); ++k) length_m += (window[k] - window[k - 1]).norm();
-    const bool moved = length_m >= metrics::kMinTurningPathLength_m;
-    const metrics::CircleFit fit = moved ? metrics::FitCircle(window) : metrics::CircleFit{};
-    const bool circle = !fit.straight && std::isfinite(fit.radius_m) && fit.center_W.allFinite();
-    std::string note = fit.straight ? " (straight)" : " (no fit)";
-    if (!moved) note = " (no fit: path < " + Num(metrics::kMinTurningPathLength_m) + " m)";
+    // the metrics' own analysis and gates (metrics::AnalyzeTurn): a circle is drawn only for
+    // a path whose turning_radius_m is reported
+    const metrics::TurningMetrics turn =
+        metrics::AnalyzeTurn(window, metrics::UnwrapAngles(heading));
+    const metrics::CircleFit& fit = turn.fit;
+    const bool circle = yaw && turn.circle && fit.center_W.allFinite();
+    std::string note = " (no circle: turned " + Num(turn.swept_angle_rad) + " rad)";
+    if (!yaw) note = " (no yaw_rad column)";
+    if (yaw && turn.circle != (std::abs(turn.swept_angle_rad) >= metrics::kMinSweptAngle_rad))
+      note = " (no circle: fit RMS " + Num(turn.fit_rms_m) + " m)";
+    if (std::isnan(turn.path_length_m))
+      note = " (no fit: path < " + Num(metrics::kMinTurningPathLength_m) + " m)";
     if (circle) note = "";
     items.push_back("data index " + std::to_string(path) + " using 1:2 with lines lw 1.5 lc " +
                     std::to_string(colour) + " title " + Quote(s.label + note));

@@ -130,7 +130,8 @@ RunOutputs OutputsOf(const run::Plan& plan, const RunCliOptions& o,
     const scenario::LoadedScenario& loaded = planned.loaded;
     const scenario::OutputSpec& outputs = loaded.spec.outputs;
     r.context.scenarios.push_back({loaded.spec.name, planned.hash, outputs.summary_metrics,
-                                   outputs.paper_table.table, outputs.paper_table.terrain});
+                                   outputs.paper_table.table, outputs.paper_table.terrain,
+                                   outputs.table_note});
     r.looks[loaded.spec.name] = loaded.spec.render;
     r.context.seeds.push_back(loaded.spec.seed);
     for (const auto& f : outputs.formats) r.formats.push_back(reports::CanonicalFormat(f));

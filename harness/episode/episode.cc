@@ -17,6 +17,7 @@ metrics::TrajectorySample Sample(const sim::RobotState& s, const CommandSample& 
   out.q = s.q;
   out.dq = s.dq;
   out.tau = s.tau;
+  out.drive_work_j = s.drive_work_j;
   out.foot_contact = s.foot_contact;
   out.p_WF = s.p_WF;
   out.v_WF_W = s.v_WF_W;

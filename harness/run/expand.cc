@@ -39,7 +39,8 @@ std::string ScenarioHash(const scenario::ScenarioSpec& spec) {
   nlohmann::ordered_json text = scenario::ToJson(deciding);
   // Output keys added since results version 1 decide no episode and were not in its hashes;
   // leaving them out keeps stored results findable.
-  for (const char* key : {"summary_metrics", "paper_table"}) text["outputs"].erase(key);
+  for (const char* key : {"summary_metrics", "paper_table", "table_note"})
+    text["outputs"].erase(key);
   return core::HashHex(text.dump());
 }
 

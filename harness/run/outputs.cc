@@ -64,6 +64,14 @@ bool WritePaperTables(const std::vector<metrics::EpisodeRecord>& records,
     if (it->second->paper_table == "III") pushes.push_back(r);
   }
   if (terrain.empty() && pushes.empty()) return false;
+  // a scenario's table note goes into the caption of the table its groups fill
+  std::string notes_ii, notes_iii;
+  for (const auto& s : context.scenarios) {
+    if (s.table_note.empty()) continue;
+    if (s.paper_table == "II") notes_ii += " " + s.name + ": " + s.table_note;
+    if (s.paper_table == "III") notes_iii += " " + s.name + ": " + s.table_note;
+  }
+  layout.caption += notes_ii.empty() ? "" : "." + notes_ii;
   reports::LatexReporter tex(out, /*metrics=*/false);
   tex.Begin(context);
   if (!terrain.empty()) {
@@ -76,6 +84,7 @@ bool WritePaperTables(const std::vector<metrics::EpisodeRecord>& records,
     by.group_by = {"robot", "variant", "condition_label"};
     reports::TableIIILayout table_iii;
     table_iii.with_published = true;
+    table_iii.caption += notes_iii.empty() ? "" : "." + notes_iii;
     tex.AddTableIII(reports::GroupBy(pushes, by), table_iii);
   }
   tex.End();

@@ -166,6 +166,7 @@ void Visit(OutputSpec& s, V& v) {
   v("group_by", s.group_by);
   v("summary_metrics", s.summary_metrics);
   v("paper_table", s.paper_table);
+  v("table_note", s.table_note);
 }
 
 template <class V>

@@ -70,6 +70,9 @@ struct OutputSpec {
   // The metrics of the table printed after a run, catalogue names; the files hold them all.
   std::vector<std::string> summary_metrics = {"forward_speed_error_m_s", "yaw_rate_error_rad_s"};
   PaperTable paper_table;
+  // A sentence the reports print under this scenario's tables (what a reader must know to
+  // read them right); empty: none.
+  std::string table_note;
 };
 
 // One axis of a grid sweep: each value is written at every path (paths move together, so

@@ -30,6 +30,7 @@ RobotState Observe(const World& world) {
   s.q = world.q();
   s.dq = world.dq();
   s.tau = world.tau();
+  s.drive_work_j = world.drive_work_j();
 
   const std::vector<Eigen::Isometry3d> X_WL = world.LinkPoses();
   s.link_contacts = world.Contacts();

@@ -23,6 +23,7 @@ struct RobotState {
   Eigen::Vector3d w_WB_R = Eigen::Vector3d::Zero();
   Eigen::Vector3d gravity_R{0, 0, -1};  // projected gravity (unit vector in R)
   Eigen::VectorXd q, dq, tau;           // joints in joint_order: rad, rad/s, N·m (drive torque)
+  double drive_work_j = 0;              // World::drive_work_j: Σ|τ·Δq| since reset, J
   std::vector<bool> foot_contact;       // per foot (FL, FR, HL, HR)
   std::vector<Eigen::Vector3d> foot_force_W;  // ground reaction per foot, N
   std::vector<Eigen::Vector3d> p_WF;          // foot centres, m

@@ -241,6 +241,7 @@ World::World(const RobotModel& model, const WorldOptions& options, const Terrain
   im.AddGround(terrain_, terrain_spec, options);  // the member copy: it lives as long as im
   commands_.assign(model.joints.size(), JointCommand{});
   tau_ = Eigen::VectorXd::Zero(model.num_dofs());
+  q_before_.assign(model.num_dofs(), 0.0);
 }
 
 World::~World() = default;
@@ -265,6 +266,7 @@ void World::Reset(const Eigen::Isometry3d& X_WR, const Eigen::Vector3d& v_WB_W,
   im.mb->updateCollisionObjectWorldTransforms(im.scratch_q, im.scratch_m);
   im.pending_force_W.setZero();
   tau_.setZero();
+  drive_work_j_ = 0;
 }
 
 void World::SetCommand(const std::vector<JointCommand>& commands) {
@@ -292,6 +294,7 @@ void World::Step() {
     }
     const auto& act = model_.joints[j].actuator;
     const double q = mb.getJointPos(dof), dq = mb.getJointVel(dof);
+    q_before_[j] = q;
     tau_[j] = passive_[j] ? 0.0 : DriveTorque(act, commands_[j], q, dq);
     mb.addJointTorque(dof, tau_[j] + DampingTorque(act, dq));
   }
@@ -300,6 +303,10 @@ void World::Step() {
     im.pending_force_W.setZero();
   }
   im.world.stepSimulation(options_.physics_dt_s, 0, options_.physics_dt_s);
+  for (size_t j = 0; j < joint_dof_.size(); ++j) {
+    if (joint_dof_[j] >= 0)
+      drive_work_j_ += std::abs(tau_[j] * (mb.getJointPos(joint_dof_[j]) - q_before_[j]));
+  }
   ++steps_;
   time_s_ = steps_ * options_.physics_dt_s;
 }

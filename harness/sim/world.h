@@ -83,7 +83,11 @@ class World {
   Eigen::VectorXd q() const;                           // joint angles, joint_order, rad
   Eigen::VectorXd dq() const;                          // joint velocities, rad/s
   const Eigen::VectorXd& tau() const { return tau_; }  // drive torque of the last step, N·m
-  std::vector<Eigen::Isometry3d> LinkPoses() const;    // X_WL per model link
+  // Σ over physics steps and joints of |τ·Δq| since the last Reset, J: the drives' work at
+  // the physics rate (τ holds over a step; Δq is the step's own, so this is ∫|τ q̇|dt of the
+  // integrator exactly). Negative work counts positive: the motors do not recover it.
+  double drive_work_j() const { return drive_work_j_; }
+  std::vector<Eigen::Isometry3d> LinkPoses() const;  // X_WL per model link
   // World velocity of points fixed to model links, (link, p_W) pairs: one tree pass for all.
   std::vector<Eigen::Vector3d> LinkPointVelocities(
       const std::vector<std::pair<int, Eigen::Vector3d>>& points_W) const;
@@ -113,6 +117,8 @@ class World {
   std::vector<double> locked_rad_;  // per joint: the welded angle of a locked joint
   std::vector<JointCommand> commands_;
   Eigen::VectorXd tau_;
+  std::vector<double> q_before_;  // per joint: its angle when the current step began
+  double drive_work_j_ = 0;
   double time_s_ = 0;
   long steps_ = 0;
 };

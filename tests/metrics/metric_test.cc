@@ -20,6 +20,7 @@ Trajectory Solo9Turn() {
     synthetic::OnCircle(s, 0.6, -0.4);
     synthetic::Gait(s, 0.4, {0.6, 0.6, 0.6, 0.6}, {0.0, 0.5, 0.5, 0.0});
     s.q = s.dq = s.tau = Eigen::VectorXd::Constant(9, 1.0);  // 9 W
+    s.drive_work_j = 9.0 * s.t_s;
     s.q(0) = 0.2 * std::sin(std::numbers::pi * s.t_s);
   });
   traj.waist_joint = 0;
@@ -75,11 +76,17 @@ TEST(ComputeMetrics, PaperTurn) {
   EXPECT_NEAR(m.at("yaw_rate_cmd_mean_rad_s"), -0.4, 1e-12);
   EXPECT_NEAR(m.at("yaw_rate_mean_rad_s"), -0.4, 1e-12);
   EXPECT_NEAR(m.at("yaw_rate_mae_rad_s"), 0.0, 1e-12);
-  EXPECT_NEAR(m.at("forward_speed_mean_m_s"), 0.6, 1e-12);
+  EXPECT_NEAR(m.at("yaw_rate_filtered_mae_rad_s"), 0.0, 1e-12);
+  EXPECT_NEAR(m.at("tracking_filter_s"), 0.4, 1e-12);  // one stride
+  EXPECT_NEAR(m.at("forward_speed_mean_m_s"), 0.6, 1e-5);
   EXPECT_NEAR(m.at("turning_radius_m"), 1.5, 1e-6);
-  EXPECT_NEAR(m.at("turning_curvature_1_m"), -1 / 1.5, 1e-6);
+  EXPECT_NEAR(m.at("turning_radius_path_m"), 1.5, 1e-5);
+  EXPECT_NEAR(m.at("turning_swept_angle_rad"), -4.0, 1e-9);
+  EXPECT_NEAR(m.at("turning_curvature_1_m"), -1 / 1.5, 1e-5);
   EXPECT_NEAR(m.at("base_roll_rms_rad"), 0.0, 1e-12);
   EXPECT_NEAR(m.at("distance_xy_m"), 6.0, 1e-4);
+  EXPECT_NEAR(m.at("distance_made_good_m"), 6.0, 1e-4);
+  EXPECT_NEAR(m.at("mech_power_mean_w"), 9.0, 1e-9);
   EXPECT_NEAR(m.at("cost_of_transport"), 9.0 * 10.0 / (2.5 * 9.81 * 6.0), 1e-4);
   EXPECT_NEAR(m.at("waist_angle_range_rad"), 0.4, 1e-9);
   EXPECT_EQ(GaitTypeFromCode(m.at("gait_code")), GaitType::kTrot);
@@ -95,7 +102,7 @@ TEST(ComputeMetrics, ErrorsOfTheWindowMeans) {
     s.cmd_yaw_rate_rad_s = -0.25;  // 0.15 rad/s less than it turns
   }
   const auto m = ComputeMetrics(traj, {});
-  EXPECT_NEAR(m.at("forward_speed_error_m_s"), 0.1, 1e-12);
+  EXPECT_NEAR(m.at("forward_speed_error_m_s"), 0.1, 1e-5);  // 20 ms chords: 0.6 · 0.999997
   EXPECT_NEAR(m.at("yaw_rate_error_rad_s"), 0.15, 1e-12);
   EXPECT_NEAR(ComputeMetrics(Solo9Turn(), {}).at("yaw_rate_error_rad_s"), 0.0, 1e-12);
 }

@@ -55,6 +55,20 @@ inline void OnCircle(TrajectorySample& s, double speed_m_s, double yaw_rate_rad_
   s.cmd_yaw_rate_rad_s = yaw_rate_rad_s;
 }
 
+// Sets the heading to yaw_rad (about world z) and ω_z to yaw_rate_rad_s, leaving the rest.
+inline void Heading(TrajectorySample& s, double yaw_rad, double yaw_rate_rad_s) {
+  s.q_WR = Eigen::Quaterniond(Eigen::AngleAxisd(yaw_rad, Eigen::Vector3d::UnitZ()));
+  s.w_WB_W.z() = yaw_rate_rad_s;
+}
+
+// Drives working at a constant power_w since t = 0: drive_work_j = P·t, and the first joint
+// carries τ = P at q̇ = 1 so that the sample's instantaneous power agrees.
+inline void ConstantPower(TrajectorySample& s, double power_w) {
+  s.drive_work_j = power_w * s.t_s;
+  s.tau(0) = power_w;
+  s.dq(0) = 1.0;
+}
+
 // Periodic contacts: foot k (FL, FR, HL, HR) lands at phase offset[k] of each period and stays
 // down for duty[k] of it.
 inline void Gait(TrajectorySample& s, double period_s, const std::array<double, 4>& duty,

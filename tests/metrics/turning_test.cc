@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 #include <random>
+#include <stdexcept>
 
 #include "tests/metrics/synthetic.h"
 
@@ -90,8 +91,14 @@ TEST(Turning, PaperTurnGivesRadiusOnePointFive) {
     synthetic::OnCircle(s, 0.6, -0.4, {1.0, 2.0});
   });
   const TurningMetrics m = ComputeTurning(traj, 5.0);
+  EXPECT_TRUE(m.circle);
   EXPECT_NEAR(m.radius_m, 1.5, 1e-6);
-  EXPECT_NEAR(m.curvature_1_m, -1 / 1.5, 1e-6);
+  EXPECT_NEAR(m.swept_angle_rad, -4.0, 1e-9);
+  // the path is the polygon of 20 ms chords: 2 sin(θ/2)/θ of the arc
+  const double chord = std::sin(0.004) / 0.004;
+  EXPECT_NEAR(m.path_length_m, 6.0 * chord, 1e-9);
+  EXPECT_NEAR(m.radius_path_m, 1.5 * chord, 1e-9);
+  EXPECT_NEAR(m.curvature_1_m, -1 / (1.5 * chord), 1e-9);
   EXPECT_NEAR(m.fit.center_W.x(), 1.0, 1e-6);
   EXPECT_NEAR(m.fit.center_W.y(), 2.0, 1e-6);
   EXPECT_NEAR(m.fit_rms_m, 0.0, 1e-6);
@@ -100,16 +107,78 @@ TEST(Turning, PaperTurnGivesRadiusOnePointFive) {
 TEST(Turning, LeftTurnHasPositiveCurvature) {
   const Trajectory traj =
       MakeTrajectory(15.0, [](TrajectorySample& s) { synthetic::OnCircle(s, 0.5, 0.25); });
-  EXPECT_NEAR(ComputeTurning(traj, 5.0).curvature_1_m, 0.5, 1e-6);
+  const TurningMetrics m = ComputeTurning(traj, 5.0);
+  EXPECT_NEAR(m.curvature_1_m, 0.5, 1e-5);
+  EXPECT_NEAR(m.swept_angle_rad, 2.5, 1e-9);
+  EXPECT_NEAR(m.radius_m, 2.0, 1e-6);
 }
 
-TEST(Turning, StraightWalkHasZeroCurvature) {
+TEST(Turning, StraightWalkHasZeroCurvatureAndNoRadius) {
   const Trajectory traj =
       MakeTrajectory(15.0, [](TrajectorySample& s) { s.p_WR.x() = 0.5 * s.t_s; });
   const TurningMetrics m = ComputeTurning(traj, 5.0);
   EXPECT_TRUE(m.fit.straight);
-  EXPECT_TRUE(std::isinf(m.radius_m));
+  EXPECT_FALSE(m.circle);
+  EXPECT_TRUE(std::isnan(m.radius_m));
+  EXPECT_TRUE(std::isnan(m.radius_path_m));
   EXPECT_EQ(m.curvature_1_m, 0.0);
+  EXPECT_EQ(m.swept_angle_rad, 0.0);
+}
+
+// A straight-commanded push episode: the heading wanders by a few tenths of a radian and the
+// path bends with it. A circle can be fitted through it; it is not a turn.
+TEST(Turning, WanderingStraightPathGivesNoRadius) {
+  const Trajectory traj = MakeTrajectory(15.0, [](TrajectorySample& s) {
+    // a quarter-circle of 0.15 m radius swept by 0.6 rad, then straight on
+    const double u = std::min(std::max(s.t_s - 6.0, 0.0), 1.0);
+    const double yaw = 0.6 * u;
+    const double r = 0.15;
+    s.p_WR.head<2>() = Eigen::Vector2d(r * std::sin(yaw), r * (1 - std::cos(yaw)));
+    s.p_WR.head<2>() +=
+        std::max(s.t_s - 7.0, 0.0) * 0.1 * Eigen::Vector2d(std::cos(0.6), std::sin(0.6));
+    synthetic::Heading(s, yaw, 0);
+  });
+  const TurningMetrics m = ComputeTurning(traj, 5.0);
+  EXPECT_NEAR(m.swept_angle_rad, 0.6, 1e-9);
+  EXPECT_TRUE(std::isnan(m.radius_m));       // swept 0.6 rad < π/2
+  EXPECT_TRUE(std::isnan(m.radius_path_m));  // likewise
+  EXPECT_NEAR(m.curvature_1_m, 0.6 / m.path_length_m, 1e-12);
+  EXPECT_TRUE(std::isfinite(m.fit.radius_m));  // the fit itself exists, for plots
+}
+
+// A loop whose centre drifts at 0.15 m/s (a slope, a push): the path sweeps plenty of heading
+// but is no circle, so the fitted radius is withheld; path length over heading still gives
+// the mean radius of curvature, between that of the loop at (v − drift) and at (v + drift).
+TEST(Turning, DriftingLoopHasAPathRadiusButNoFit) {
+  constexpr double kV = 0.6, kRate = -0.4, kDrift = 0.15;
+  const Trajectory traj = MakeTrajectory(15.0, [&](TrajectorySample& s) {
+    synthetic::OnCircle(s, kV, kRate);
+    s.p_WR.x() += kDrift * s.t_s;
+  });
+  const TurningMetrics m = ComputeTurning(traj, 5.0);
+  EXPECT_NEAR(m.swept_angle_rad, -4.0, 1e-9);
+  EXPECT_FALSE(m.circle);
+  EXPECT_TRUE(std::isnan(m.radius_m));
+  EXPECT_GT(m.fit_rms_m, kMaxFitResidualRatio * m.fit.radius_m);
+  EXPECT_GT(m.radius_path_m, (kV - kDrift) / 0.4);
+  EXPECT_LT(m.radius_path_m, (kV + kDrift) / 0.4);
+}
+
+// An inward spiral (radius 1.5 m → 0.5 m over the window's 1.6 turns) also sweeps heading
+// without being a circle: its best circle misses it by 28 % of the radius (RMS).
+TEST(Turning, SpiralIsNoCircle) {
+  const Trajectory traj = MakeTrajectory(15.0, [](TrajectorySample& s) {
+    const double yaw = -1.0 * s.t_s;
+    const double r = 2.0 - 0.1 * s.t_s;
+    s.p_WR.head<2>() = r * Eigen::Vector2d(std::sin(-yaw), std::cos(-yaw));
+    synthetic::Heading(s, yaw, -1.0);
+  });
+  const TurningMetrics m = ComputeTurning(traj, 5.0);
+  EXPECT_NEAR(m.swept_angle_rad, -10.0, 1e-9);
+  EXPECT_GT(m.fit_rms_m, 0.25 * m.fit.radius_m);
+  EXPECT_TRUE(std::isnan(m.radius_m));
+  EXPECT_GT(m.radius_path_m, 0.5);
+  EXPECT_LT(m.radius_path_m, 1.5);
 }
 
 TEST(Turning, NaNWhenStandingOrEndedEarly) {
@@ -117,8 +186,10 @@ TEST(Turning, NaNWhenStandingOrEndedEarly) {
     const TurningMetrics m = ComputeTurning(traj, 5.0);
     EXPECT_TRUE(std::isnan(m.radius_m));
     EXPECT_TRUE(std::isnan(m.curvature_1_m));
+    EXPECT_TRUE(std::isnan(m.swept_angle_rad));
     EXPECT_TRUE(std::isnan(m.fit_rms_m));
   }
+  EXPECT_THROW(AnalyzeTurn({{0, 0}, {1, 0}, {2, 0}}, {0, 0}), std::invalid_argument);
 }
 
 }  // namespace
@@ -134,13 +205,15 @@ TEST(Turning, NaNForASwayingRobotButNotForAShortRealArc) {
     s.p_WR.y() = 0.002 * std::cos(2.0 * s.t_s);
   });
   EXPECT_TRUE(std::isnan(ComputeTurning(sway, 5.0).radius_m));
-  // 0.2 m of a 1 m circle in the window is a turn
+  EXPECT_TRUE(std::isnan(ComputeTurning(sway, 5.0).curvature_1_m));
+  // 0.2 m of a 0.1 m circle in the window (two radians) is a turn
   const Trajectory arc = synthetic::MakeTrajectory(15.0, [](TrajectorySample& s) {
-    const double a = 0.02 * std::max(0.0, s.t_s - 5.0);
-    s.p_WR.x() = std::sin(a);
-    s.p_WR.y() = 1.0 - std::cos(a);
+    const double a = 0.2 * std::max(0.0, s.t_s - 5.0);
+    s.p_WR.x() = 0.1 * std::sin(a);
+    s.p_WR.y() = 0.1 * (1.0 - std::cos(a));
+    synthetic::Heading(s, a, 0);
   });
-  EXPECT_NEAR(ComputeTurning(arc, 5.0).radius_m, 1.0, 1e-6);
+  EXPECT_NEAR(ComputeTurning(arc, 5.0).radius_m, 0.1, 1e-6);
 }
 
 }  // namespace

@@ -51,5 +51,28 @@ TEST(MarkdownReporter, PipesInLabelsDoNotSplitCells) {
   EXPECT_EQ(out.str().find("solobench unknown"), std::string::npos);  // no provenance list
 }
 
+// A scenario's table note follows every table, in the console's brief form too.
+TEST(MarkdownReporter, ScenarioNotesFollowEveryTable) {
+  RunContext context = fixtures::Context();
+  context.scenarios.push_back({"steps", "abc", {}, "II", "irregular steps", "one terrain"});
+  context.scenarios.push_back({"flat", "def", {}, "", "", ""});
+  for (bool brief : {false, true}) {
+    std::ostringstream out;
+    MarkdownOptions options;
+    options.brief = brief;
+    MarkdownReporter reporter(out, options);
+    reporter.Begin(context);
+    reporter.Add(fixtures::ByRobotAndPush());
+    reporter.Add(fixtures::ByRobotAndPush(), "again");
+    reporter.End();
+    const std::string text = out.str();
+    const size_t first = text.find("Note (steps: one terrain)");
+    ASSERT_NE(first, std::string::npos) << text;
+    EXPECT_NE(text.find("Note (steps: one terrain)", first + 1), std::string::npos) << text;
+    EXPECT_EQ(text.find("Note (flat"), std::string::npos) << text;
+  }
+  EXPECT_EQ(TableNotes(context), std::vector<std::string>{"steps: one terrain"});
+}
+
 }  // namespace
 }  // namespace solobench::reports

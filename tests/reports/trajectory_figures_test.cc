@@ -31,8 +31,13 @@ TEST(TrajectoryFigures, BasePathsShowTheFittedRadiiAtEqualScale) {
   series.push_back({"solo9 fixed", Circle(1e9, 1e-9, 0)});  // a straight line
   const PlotResult r = PlotBasePaths(series, dir, "paths", /*steady_start_s=*/0.5);
   ExpectPlot(r, dir, "paths",
-             {"solo8 fit r = 1.5 m", "solo9 fit r = 0.5 m", "solo12 fit r = 0.8 m",
-              "solo9 fixed (straight)", "x (m)", "y (m)"});
+             {"solo9 fit r = 0.5 m", "solo12 fit r = 0.8 m", "solo9 fixed (no circle: turned",
+              "x (m)", "y (m)"});
+  // solo8 turns 0.4 rad/s for the 2.48 s after steady_start_s: 0.992 rad, less than the
+  // quarter turn that turning_radius_m asks of a path, so no circle is drawn
+  const std::string svg = Slurp(r.svg);
+  EXPECT_TRUE(Contains(svg, "solo8 (no circle: turned 0.992 rad)")) << r.svg;
+  EXPECT_FALSE(Contains(svg, "solo8 fit r")) << r.svg;
   EXPECT_TRUE(Contains(Slurp(r.script), "set size ratio -1"));
 }
 

@@ -81,7 +81,8 @@ TEST(ScenarioJsonTest, TerminationMetricsOutputsRoundTrip) {
           "max_joint_speed_rad_s": 100.0})");
   ExpectRoundTrip<metrics::MetricOptions>(R"({"steady_start_s": 2.0, "contact_speed_m_s": 0.05})");
   ExpectRoundTrip<OutputSpec>(R"({"formats": ["latex", "junit"], "group_by": ["robot"],
-    "summary_metrics": ["turning_radius_m"], "paper_table": {"table": "III", "terrain": ""}})");
+    "summary_metrics": ["turning_radius_m"], "paper_table": {"table": "III", "terrain": ""},
+    "table_note": "pushes from t = 0"})");
 }
 
 TEST(ScenarioJsonTest, SweepRoundTrips) {
@@ -144,6 +145,7 @@ ScenarioSpec Sample() {
   s.outputs.group_by = {GroupKey::kGait};
   s.outputs.summary_metrics = {"turning_radius_m"};
   s.outputs.paper_table = {"II", "uneven ground"};
+  s.outputs.table_note = "one terrain";
   s.render = {"top", 320, 240, 25, "checker"};
   SweepSpec sweep;
   sweep.grid = std::vector<GridAxis>{{{"/terrain/kind"}, {"flat", "steps"}, "terrain"}};

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "harness/sim/joint_armature.h"
 #include "harness/sim/simulation.h"
 #include "tests/source_paths.h"
 
@@ -155,6 +156,62 @@ TEST(World, RejectsBadOptions) {
   opt = WorldOptions{};
   opt.variant = "nope";
   EXPECT_THROW(World(model, opt, TerrainSpec{}, HeightField{}), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace solobench::sim
+
+namespace solobench::sim {
+namespace {
+
+// Σ|τ·Δq| at the physics rate is the work the drives put in. Known answer: a welded base in
+// zero gravity, no damping, one knee pushed from rest by a constant torque. All that work
+// becomes kinetic energy ½ vᵀ(M + A)v (the rotors' included), and while the knee turns one way
+// the absolute work equals the signed work. Semi-implicit Euler moves each step at the step's
+// new velocity, so the work runs ahead of the energy by ½·τ·dt·q̇ (1 % after 100 steps).
+TEST(World, DriveWorkIsTheKineticEnergyItGives) {
+  RobotModel model = LoadRobotModel(kRobots, "solo8");
+  for (auto& j : model.joints) j.actuator.damping_Nm_s_per_rad = 0;
+  WorldOptions opt;
+  opt.fixed_base = true;
+  opt.gravity_W = Eigen::Vector3d::Zero();
+  World world(model, opt, TerrainSpec{}, HeightField{});
+  Eigen::Isometry3d X_WR = Eigen::Isometry3d::Identity();
+  X_WR.translation() = Eigen::Vector3d(0, 0, 1.0);  // well clear of the ground
+  const Eigen::VectorXd q0 = Eigen::VectorXd::Constant(model.num_dofs(), 0.3);
+  world.Reset(X_WR, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), q0,
+              Eigen::VectorXd::Zero(model.num_dofs()));
+  EXPECT_EQ(world.drive_work_j(), 0.0);
+  const int knee = model.JointIndex("FL_KFE");
+  ASSERT_GE(knee, 0);
+  std::vector<JointCommand> cmd(model.num_dofs());
+  cmd[knee].tau_ff_Nm = 0.05;
+  world.SetCommand(cmd);
+  double previous = 0;
+  for (int k = 0; k < 100; ++k) {  // 0.1 s at 1 kHz
+    world.Step();
+    ASSERT_GE(world.drive_work_j(), previous);
+    previous = world.drive_work_j();
+  }
+  const Eigen::VectorXd dq = world.dq();
+  EXPECT_GT(dq[knee], 0.0);
+  // kinetic energy in Bullet's coordinates: 6 base velocities (welded: zero), then the dofs
+  const btMultiBody& mb = world.bullet_multibody();
+  const Eigen::MatrixXd M = RigidMassMatrix(mb);
+  Eigen::VectorXd v = Eigen::VectorXd::Zero(M.rows());
+  Eigen::VectorXd armature = Eigen::VectorXd::Zero(M.rows());
+  for (int j = 0; j < model.num_dofs(); ++j) {
+    v[6 + world.BulletDof(j)] = dq[j];
+    armature[6 + world.BulletDof(j)] = model.joints[j].actuator.armature_kg_m2;
+  }
+  const double kinetic_j = 0.5 * v.dot((M + Eigen::MatrixXd(armature.asDiagonal())) * v);
+  EXPECT_GT(kinetic_j, 1e-4);
+  const double integrator_lead_j = 0.5 * 0.05 * opt.physics_dt_s * dq[knee];
+  EXPECT_NEAR(world.drive_work_j(), kinetic_j + integrator_lead_j, 1e-3 * kinetic_j);
+  // a reset starts the count again
+  world.Reset(X_WR, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), q0,
+              Eigen::VectorXd::Zero(model.num_dofs()));
+  EXPECT_EQ(world.drive_work_j(), 0.0);
 }
 
 }  // namespace
