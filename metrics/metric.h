@@ -40,6 +40,12 @@ struct MetricOptions {
   std::string expected_gait;
 };
 
+// Bumped whenever a metric's definition changes the values it gives. A result store records
+// the version its rows were computed with, and one run never mixes two (ResultStore refuses
+// to add rows to a store of another version). 1: control-step sample means, unwrapped circle
+// fit, path-length CoT, phase-band gait labels; 2: docs/metrics.md as it stands.
+inline constexpr int kMetricDefinitionsVersion = 2;
+
 // Every metric solobench computes, in report order. The families and their plot data live in
 // survival.h, tracking.h (YawRateSeries), turning.h (FitCircle), posture.h, slip.h, energy.h,
 // waist.h and gait.h (gait_code ↔ label: ToString(GaitTypeFromCode(code))).

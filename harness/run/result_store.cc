@@ -190,6 +190,7 @@ void ResultStore::SetUp(Mode mode, bool existed) {
           "CREATE TABLE IF NOT EXISTS runs (run_id INTEGER PRIMARY KEY, started_utc TEXT, "
           "finished_utc TEXT, command TEXT, provenance TEXT, jobs INTEGER, status TEXT)");
       Exec("CREATE TABLE IF NOT EXISTS episodes (" + EpisodeTableColumns() + ")");
+      CheckMetricsVersion();
       // one column per metric; a newer catalogue adds its columns to an older file
       const std::set<std::string> have = Columns();
       for (const auto& m : metrics::MetricCatalog())
@@ -239,6 +240,30 @@ void ResultStore::CheckIsStore() const {
   Statement version(db_, "SELECT value FROM meta WHERE key = 'schema_version'", path_);
   if (sqlite3_step(version.get()) != SQLITE_ROW || Text(version.get(), 0) != "1")
     throw std::runtime_error(head + "a store of another version (meta.schema_version is not 1)");
+}
+
+void ResultStore::CheckMetricsVersion() {
+  const std::string current = std::to_string(metrics::kMetricDefinitionsVersion);
+  Statement version(db_, "SELECT value FROM meta WHERE key = 'metrics_version'", path_);
+  std::string stored;
+  if (sqlite3_step(version.get()) == SQLITE_ROW) {
+    stored = Text(version.get(), 0);
+  } else {
+    // a store written before the version was recorded holds version 1 rows, if any
+    Statement rows(db_, "SELECT count(*) FROM episodes", path_);
+    const bool has_rows =
+        sqlite3_step(rows.get()) == SQLITE_ROW && sqlite3_column_int64(rows.get(), 0) > 0;
+    if (!has_rows) {
+      Exec("INSERT INTO meta VALUES ('metrics_version', '" + current + "')");
+      return;
+    }
+    stored = "1";
+  }
+  if (stored != current)
+    throw std::runtime_error(
+        path_.string() + ": its episodes were computed with metric definitions version " + stored +
+        ", this solobench computes version " + current +
+        " (docs/metrics.md): adding rows would mix the two; run into a new folder");
 }
 
 std::set<std::string> ResultStore::Columns() const {

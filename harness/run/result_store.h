@@ -52,6 +52,9 @@ class ResultStore {
   // Throws unless the open file is one this class made: an empty, foreign or corrupt file given
   // to --resume or report is refused, never written into or started over.
   void CheckIsStore() const;
+  // Records this build's metrics::kMetricDefinitionsVersion in a new store; throws for a store
+  // whose rows were computed with another.
+  void CheckMetricsVersion();
   // False when SQLite cannot read the open file for want of a file beside it (WAL's -shm).
   bool CanRead() const;
   std::set<std::string> Columns() const;  // of the episodes table

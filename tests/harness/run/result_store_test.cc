@@ -67,6 +67,37 @@ TEST(ResultStore, ASecondRowForAHashIsRefusedAndNothingOfItsBatchLands) {
   EXPECT_EQ(store.FinishedHashes(), std::set<std::string>{"a"});  // "c" rolled back
 }
 
+// Rows of one metric-definitions version only: a store written before the version was recorded
+// (rows, no metrics_version) or by another version is read, never added to.
+TEST(ResultStore, RowsOfOtherMetricDefinitionsAreNotMixedIn) {
+  const auto path = StoreDb("versions.sqlite");
+  {
+    ResultStore store(path);
+    store.Insert(store.BeginRun("", "{}", 1), {Record("a", 1)}, {0});
+  }
+  const auto set_version = [&](const char* sql) {
+    sqlite3* db = nullptr;
+    ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
+    ASSERT_EQ(sqlite3_exec(db, sql, nullptr, nullptr, nullptr), SQLITE_OK);
+    sqlite3_close(db);
+  };
+  EXPECT_NO_THROW(ResultStore{path});  // its own version: fine
+  for (const char* sql : {"DELETE FROM meta WHERE key = 'metrics_version'",
+                          "INSERT OR REPLACE INTO meta VALUES ('metrics_version', '7')"}) {
+    set_version(sql);
+    try {
+      ResultStore store(path);
+      FAIL() << sql;
+    } catch (const std::runtime_error& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find("metric definitions version"), std::string::npos) << what;
+      EXPECT_NE(what.find("run into a new folder"), std::string::npos) << what;
+    }
+    ResultStore reader(path, ResultStore::Mode::kReadOnly);  // reports still read it
+    EXPECT_EQ(reader.Records().size(), 1u);
+  }
+}
+
 TEST(ResultStore, UnopenableFileNamesThePath) {
   try {
     ResultStore store("/nonexistent/dir/results.sqlite");
