@@ -113,6 +113,12 @@ double Separation(const PairArray& r, int first_pair) {
   return inside - outside;
 }
 
+// Distance between two phases on the circle of cycles, in [0, 0.5].
+double PhaseLag(double a, double b) {
+  const double d = std::abs(a - b);
+  return std::min(d, 1.0 - d);
+}
+
 // Length of the overlap of stance arcs [a, a + da) and [b, b + db) on the unit circle.
 double ArcOverlap(double a, double da, double b, double db) {
   double overlap = 0;
@@ -164,24 +170,33 @@ GaitType ClassifyGait(const FootArray& duty_factor, const FootArray& phase_offse
                       const PairArray& r, const GaitOptions& options) {
   for (double x : r)
     if (!std::isfinite(x)) return GaitType::kUnknown;
+  FootArray phase;
+  for (int k = 0; k < kNumFeet; ++k) {
+    if (!std::isfinite(phase_offset_cycle[k])) return GaitType::kUnknown;
+    phase[k] = Wrap01(phase_offset_cycle[k]);
+  }
   if (*std::min_element(r.begin(), r.end()) >= options.pronk_min_correlation)
     return GaitType::kPronk;
-  // groups by their first pair in kFootPairs
+  // each group by its first pair in kFootPairs: how far it stands out by correlation
   constexpr int kTransverse = 0, kLateral = 2, kDiagonal = 4;
   const double transverse = Separation(r, kTransverse), lateral = Separation(r, kLateral),
                diagonal = Separation(r, kDiagonal);
+  // the larger of the front pair's and the hind pair's touchdown lags
+  const double transverse_lag =
+      std::max(PhaseLag(phase[0], phase[1]), PhaseLag(phase[2], phase[3]));
   if (diagonal >= options.min_two_beat_separation) return GaitType::kTrot;
-  if (transverse >= options.min_two_beat_separation) return GaitType::kBound;
   if (lateral >= options.min_two_beat_separation) return GaitType::kPace;
-  if (std::max({transverse, lateral, diagonal}) > options.max_walk_separation)
+  if (transverse >= options.min_two_beat_separation &&
+      transverse_lag <= options.max_bound_pair_lag_cycle)
+    return GaitType::kBound;
+  // a walk: no group nearly together (between the bands: unknown) ...
+  if (std::max(diagonal, lateral) > options.max_walk_separation) return GaitType::kUnknown;
+  if (transverse > options.max_walk_separation &&
+      transverse_lag < options.min_walk_transverse_lag_cycle)
     return GaitType::kUnknown;
-  // four beats: every foot mostly down, the touchdowns apart
-  FootArray phase;
-  for (int k = 0; k < kNumFeet; ++k) {
-    if (!(duty_factor[k] > options.walk_min_duty_factor) || !std::isfinite(phase_offset_cycle[k]))
-      return GaitType::kUnknown;
-    phase[k] = Wrap01(phase_offset_cycle[k]);
-  }
+  // ... every foot mostly down, and the touchdowns apart
+  for (int k = 0; k < kNumFeet; ++k)
+    if (!(duty_factor[k] > options.walk_min_duty_factor)) return GaitType::kUnknown;
   std::sort(phase.begin(), phase.end());
   double smallest_gap = 1.0 - phase[3] + phase[0];
   for (int k = 0; k + 1 < kNumFeet; ++k)

@@ -13,17 +13,21 @@
 //   stand   no foot leaves the ground;
 //   pronk   every pair correlates at pronk_min_correlation or more;
 //   trot    the diagonal group stands out by min_two_beat_separation or more;
-//   bound   the transverse group does (the paper's "leap"), whatever the lag front to hind;
 //   pace    the lateral group does;
-//   walk    no group stands out by more than max_walk_separation, every foot is on the ground
-//           more than walk_min_duty_factor of its cycle, and no two touchdowns are closer than
+//   bound   the transverse group does (the paper's "leap"), and the front feet land within
+//           max_bound_pair_lag_cycle of each other, the hind feet too, whatever the lag from
+//           the front pair to the hind pair;
+//   walk    neither the diagonal nor the lateral group stands out by more than
+//           max_walk_separation, nor the transverse group unless its pairs land at least
+//           min_walk_transverse_lag_cycle apart; every foot is on the ground more than
+//           walk_min_duty_factor of its cycle; no two touchdowns are closer than
 //           min_beat_gap_cycle (four beats, in any order: the paper's "crawl");
 //   unknown anything else: a pattern between two and four beats, a disturbed trot whose front
 //           feet barely touch down, a foot that never lands or never lifts while others do.
 // Correlations use whole stances rather than touchdown instants, so a foot landing a control
 // step early or late moves them little, and no tie between touchdowns decides anything. The
-// two-beat and walk bands leave a gap of separations between them, so no rounding turns one
-// gait into another: at worst it turns a gait into unknown.
+// two-beat and walk bands leave gaps between them in separation and in lag, so no rounding
+// turns one gait into another: at worst it turns a gait into unknown.
 // The metrics map carries the label as gait_code (GaitType's value); ToString(GaitTypeFromCode(
 // code)) gives the label back.
 #pragma once
@@ -67,12 +71,19 @@ struct GaitOptions {
   // Contact or swing runs shorter than this many samples, between two longer ones, are contact
   // chatter and are merged into their neighbours.
   int min_run_samples = 2;
-  // Two beats: the group's separation at least this. The shipped trots reach 0.2 and more,
-  // with hind feet landing up to 0.15 cycle early.
+  // Two beats: the group's separation at least this (the shipped trots reach 0.2 and more,
+  // their hind feet landing up to 0.15 cycle early) ...
   double min_two_beat_separation = 0.15;
-  // Walk: no group's separation above this (below the two-beat band: the gap between the two
-  // is unknown) ...
+  // ... and, for a bound, the front feet within this of each other and the hind feet too, in
+  // cycles. The shipped crawl lands its front feet a fifth of a cycle apart, its hind feet
+  // too, on stances of 0.6–0.7 that overlap: by correlation alone its four beats read as a
+  // bound; the shipped leaps' pairs land within 0.14.
+  double max_bound_pair_lag_cycle = 1.0 / 6;
+  // Walk: no diagonal or lateral group standing out by more than this, nor a transverse group
+  // whose pairs lag less than the next (the gaps between these and the two-beat bands are
+  // unknown) ...
   double max_walk_separation = 0.1;
+  double min_walk_transverse_lag_cycle = 0.2;
   // ... every foot's duty factor above this (each foot on the ground more than half its cycle:
   // the walking gaits' definition; a trot's front feet that only touch down do not walk) ...
   double walk_min_duty_factor = 0.5;

@@ -171,6 +171,10 @@ TEST(Gait, ClassifierBands) {
   // bounds whatever the front-to-hind lag; walks in either footfall order, or uneven
   EXPECT_EQ(Ideal({0.37, 0.32, 0.47, 0.55}, {0.0, 0.97, 0.35, 0.41}), GaitType::kBound);
   EXPECT_EQ(Ideal(duty, {0.0, 0.03, 0.62, 0.6}), GaitType::kBound);
+  // the shipped crawl: front feet a fifth of a cycle apart, hind feet too, long stances
+  EXPECT_EQ(Ideal({0.7, 0.58, 0.65, 0.58}, {0.0, 0.22, 0.52, 0.72}), GaitType::kWalk);
+  EXPECT_EQ(Ideal({0.7, 0.6, 0.7, 0.6}, {0.0, 0.18, 0.5, 0.68}), GaitType::kUnknown);
+  EXPECT_EQ(Ideal({0.4, 0.4, 0.6, 0.6}, {0.0, 0.13, 0.45, 0.47}), GaitType::kBound);
   const FootArray walk = {0.75, 0.75, 0.75, 0.75};
   EXPECT_EQ(Ideal(walk, {0.0, 0.5, 0.75, 0.25}), GaitType::kWalk);
   EXPECT_EQ(Ideal(walk, {0.0, 0.5, 0.25, 0.75}), GaitType::kWalk);
@@ -189,6 +193,21 @@ TEST(Gait, ClassifierBands) {
 // Sliding the hind feet from a trot (lead 0) to a walk (lead 0.25) crosses trot, then unknown,
 // then walk, each once: the two-beat and four-beat bands never touch, so no rounding can turn
 // a trot into a walk.
+// Splitting a bound's pairs (front feet s apart, hind feet too) turns it into the crawl's
+// four beats through unknown, each once.
+TEST(Gait, BoundToWalkCrossesUnknownOnce) {
+  for (double d : {0.6, 0.65, 0.7}) {
+    const FootArray duty = {d, d, d, d};
+    std::string labels;
+    for (int i = 0; i <= 2500; ++i) {
+      const double split = 0.25 * i / 2500;
+      const std::string label = ToString(Ideal(duty, {0.0, split, 0.5, 0.5 + split}));
+      if (labels.empty() || !labels.ends_with(label + " ")) labels += label + " ";
+    }
+    EXPECT_EQ(labels, "bound unknown walk ") << d;
+  }
+}
+
 TEST(Gait, TrotToWalkCrossesUnknownOnce) {
   for (double d : {0.6, 0.65, 0.75}) {
     const FootArray duty = {d, d, d, d};

@@ -39,7 +39,7 @@ TEST(ScenarioFilesTest, EveryShippedScenarioLoadsAndExpands) {
       ADD_FAILURE() << e.what();
     }
   }
-  EXPECT_EQ(count, 17);  // paper 5, courses 6, ci 1, sweeps 2, competence 3
+  EXPECT_EQ(count, 18);  // paper 6, courses 6, ci 1, sweeps 2, competence 3
 }
 
 TEST(ScenarioFilesTest, NamesAreUnique) {
