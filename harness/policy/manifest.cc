@@ -1,6 +1,7 @@
 #include "harness/policy/manifest.h"
 
 #include <algorithm>
+#include <cmath>
 #include <optional>
 #include <stdexcept>
 
@@ -86,7 +87,8 @@ class ManifestReader {
     r_.Array(v, p, [this](const Json& e, const std::string& ep) { Term(e, ep); });
   }
 
-  // The term is read first, wherever it is, since it decides what the scale must be.
+  // The term is read first, wherever it is, since it decides what else the entry holds and
+  // what the scale must be; so are a commands term's components and a constant's values.
   void Term(const Json& v, const std::string& p) {
     if (!r_.Is(v, p, v.is_object(), "an object {\"term\": ..., \"scale\": ...}")) return;
     ObsTermSpec spec;
@@ -95,12 +97,25 @@ class ManifestReader {
       term = r_.OneOf(*it, Pointer(p, "term"), ObsTermNames());
     if (term) spec.term = static_cast<ObsTerm>(*term);
     const bool commands = term && spec.term == ObsTerm::kCommands;
+    const bool constant = term && spec.term == ObsTerm::kConstant;
+    bool sized = true;  // the term's width is known, so the scale can be checked
+    if (const auto it = v.find("components"); commands && it != v.end())
+      sized = Components(*it, Pointer(p, "components"), spec);
+    if (constant) sized = ConstantValues(v, p, spec);
     core::FieldCollector c(r_);
     c.Custom("term", true, "one of " + QuotedList(ObsTermNames()), [](auto&, auto&) {});
-    c.Custom("scale", true, commands ? "an array of 2 numbers" : "a number or an array",
+    c.Custom("scale", !constant,
+             commands ? "an array, one number per component" : "a number or an array",
              [&](const Json& s, const std::string& sp) {
-               if (term) Scale(s, sp, spec);
+               if (term && sized) Scale(s, sp, spec);
              });
+    if (commands)
+      c.Custom("components", false, "an array of " + QuotedList(CommandComponentNames()),
+               [](auto&, auto&) {});
+    if (constant) {
+      c.Custom("values", false, "an array of numbers", [](auto&, auto&) {});
+      c.Custom("one_hot", false, "an object {\"size\": n, \"index\": i}", [](auto&, auto&) {});
+    }
     r_.Object(v, p, c.fields());
     if (term && spec.term == ObsTerm::kPreviousTargets && torque_action_)
       r_.Error(Pointer(p, "term"), "a term other than \"previous_targets\" with action \"torque\"",
@@ -108,20 +123,87 @@ class ManifestReader {
     if (term) m_.observation.push_back(spec);
   }
 
-  // One number, or one per component; commands must say both (forward speed, yaw rate).
+  // A commands term's components: a non-empty list of distinct names.
+  bool Components(const Json& v, const std::string& p, ObsTermSpec& spec) {
+    const std::string expected =
+        "a non-empty array of distinct components from " + QuotedList(CommandComponentNames());
+    if (!r_.Is(v, p, v.is_array() && !v.empty(), expected)) return false;
+    spec.components.clear();
+    bool ok = true;
+    r_.Array(v, p, [&](const Json& e, const std::string& ep) {
+      const auto i = r_.OneOf(e, ep, CommandComponentNames());
+      if (!i) {
+        ok = false;
+        return;
+      }
+      const auto c = static_cast<CommandComponent>(*i);
+      if (std::count(spec.components.begin(), spec.components.end(), c)) {
+        r_.Error(ep, "a component not listed before", "duplicate " + Describe(e));
+        ok = false;
+      }
+      spec.components.push_back(c);
+    });
+    return ok;
+  }
+
+  // A constant's values: "values" [numbers], or "one_hot" {"size", "index"}; exactly one.
+  bool ConstantValues(const Json& v, const std::string& p, ObsTermSpec& spec) {
+    const auto values = v.find("values"), one_hot = v.find("one_hot");
+    if ((values == v.end()) == (one_hot == v.end())) {
+      r_.Error(p, "a constant with either \"values\" or \"one_hot\"",
+               values == v.end() ? "neither" : "both");
+      return false;
+    }
+    if (values != v.end()) {
+      const std::string vp = Pointer(p, "values");
+      if (!r_.Is(*values, vp, values->is_array() && !values->empty(),
+                 "a non-empty array of numbers"))
+        return false;
+      r_.Array(*values, vp, [&](const Json& x, const std::string& xp) {
+        if (auto n = r_.Number(x, xp)) spec.values.push_back(*n);
+      });
+      return spec.values.size() == values->size();
+    }
+    const std::string hp = Pointer(p, "one_hot");
+    if (!r_.Is(*one_hot, hp, one_hot->is_object(), "an object {\"size\": n, \"index\": i}"))
+      return false;
+    double size = 0, index = -1;
+    core::FieldCollector c(r_);
+    c.Required("size", size, Range::Closed(1, 1024));
+    c.Required("index", index, Range::Closed(0, 1023));
+    r_.Object(*one_hot, hp, c.fields());
+    const bool whole = size == std::floor(size) && index == std::floor(index);
+    if (!r_.Is(*one_hot, hp, whole && index < size,
+               "whole numbers with 0 <= index < size, got size " +
+                   Describe(one_hot->value("size", Json())) + " and index " +
+                   Describe(one_hot->value("index", Json()))))
+      return false;
+    spec.values.assign(static_cast<size_t>(size), 0.0);
+    spec.values[static_cast<size_t>(index)] = 1.0;
+    return true;
+  }
+
+  // One number, or one per component; commands must give one per component.
   void Scale(const Json& v, const std::string& p, ObsTermSpec& spec) {
-    const bool per_joint = ObsTermWidth(spec.term, 0) == 0;
-    const int width = ObsTermWidth(spec.term, joints_ ? static_cast<int>(joints_->size()) : -1);
+    const bool per_joint = ObsTermWidth(spec, 0) == 0;
+    const int width = per_joint && !joints_
+                          ? -1
+                          : ObsTermWidth(spec, joints_ ? static_cast<int>(joints_->size()) : 0);
     const bool commands = spec.term == ObsTerm::kCommands;
     if (v.is_number() && !commands) {
       spec.scale = {v.get<double>()};
       return;
     }
-    const std::string expected =
-        commands ? "an array of 2 numbers (forward speed, yaw rate)"
-                 : "a number or an array of " + (per_joint && !joints_
-                                                     ? std::string("one number per joint")
-                                                     : std::to_string(width) + " numbers");
+    std::string expected;
+    if (commands) {
+      std::vector<std::string> names;
+      for (auto c : spec.components)
+        names.push_back(CommandComponentNames()[static_cast<size_t>(c)]);
+      expected = "an array of " + std::to_string(width) + " numbers (" + Join(names, ", ") + ")";
+    } else {
+      expected = "a number or an array of " + (width < 0 ? std::string("one number per joint")
+                                                         : std::to_string(width) + " numbers");
+    }
     const bool sized = v.is_array() && (width < 0 || static_cast<int>(v.size()) == width);
     if (!r_.Is(v, p, sized, expected)) return;
     spec.scale.clear();
@@ -208,11 +290,26 @@ Json PolicyManifestToJson(const PolicyManifest& m) {
   j["file"] = m.file;
   j["joint_order"] = m.joint_order;
   j["observation"] = Json::array();
+  const ObsTermSpec defaults;
   for (const auto& t : m.observation) {
-    Json scale =
-        t.scale.size() == 1 && t.term != ObsTerm::kCommands ? Json(t.scale[0]) : Json(t.scale);
-    if (t.term == ObsTerm::kCommands && t.scale.size() == 1) scale = {t.scale[0], t.scale[0]};
-    j["observation"].push_back({{"term", ObsTermName(t.term)}, {"scale", scale}});
+    Json term = {{"term", ObsTermName(t.term)}};
+    if (t.term == ObsTerm::kCommands) {
+      if (t.components != defaults.components) {
+        term["components"] = Json::array();
+        for (auto c : t.components)
+          term["components"].push_back(CommandComponentNames()[static_cast<size_t>(c)]);
+      }
+      term["scale"] = t.scale.size() == 1
+                          ? Json(std::vector<double>(t.components.size(), t.scale[0]))
+                          : Json(t.scale);
+    } else if (t.term == ObsTerm::kConstant) {
+      term["values"] = t.values;
+      if (!(t.scale.size() == 1 && t.scale[0] == 1.0))
+        term["scale"] = t.scale.size() == 1 ? Json(t.scale[0]) : Json(t.scale);
+    } else {
+      term["scale"] = t.scale.size() == 1 ? Json(t.scale[0]) : Json(t.scale);
+    }
+    j["observation"].push_back(term);
   }
   j["clip_observations"] = m.clip_observations;
   j["action"] = ActionMeaningNames().at(static_cast<size_t>(m.action));

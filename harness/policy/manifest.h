@@ -12,7 +12,11 @@
 //     "joint_order": ["FL_HFE", ...],    // training DOF order; must equal the robot's
 //     "observation": [                   // terms in order (observation_builder.h)
 //       {"term": "base_lin_vel", "scale": 2.0},
-//       {"term": "commands", "scale": [2.0, 0.25]},  // commands: one scale per component
+//       {"term": "commands", "scale": [2.0, 0.25]},  // commands: one scale per component;
+//                                        // "components" (optional) picks and orders them,
+//                                        // default ["vx", "yaw_rate"]; also "vy" (always 0)
+//       {"term": "constant", "one_hot": {"size": 6, "index": 2}},  // or "values": [...];
+//                                        // "scale" optional, default 1
 //       {"term": "dof_vel", "scale": 0.05}, ...      // others: a number or one per component
 //     ],
 //     "clip_observations": 100,          // > 0

@@ -6,8 +6,14 @@ namespace solobench::policy {
 
 const std::vector<std::string>& ObsTermNames() {
   static const std::vector<std::string> names = {
-      "base_lin_vel", "base_ang_vel", "projected_gravity", "base_quat",       "commands",
-      "dof_pos",      "dof_vel",      "actions",           "previous_targets"};
+      "base_lin_vel", "base_ang_vel", "projected_gravity", "base_quat",        "commands",
+      "dof_pos",      "dof_vel",      "actions",           "previous_targets", "previous_positions",
+      "constant"};
+  return names;
+}
+
+const std::vector<std::string>& CommandComponentNames() {
+  static const std::vector<std::string> names = {"vx", "vy", "yaw_rate"};
   return names;
 }
 
@@ -15,8 +21,8 @@ const std::string& ObsTermName(ObsTerm term) {
   return ObsTermNames().at(static_cast<size_t>(term));
 }
 
-int ObsTermWidth(ObsTerm term, int num_dofs) {
-  switch (term) {
+int ObsTermWidth(const ObsTermSpec& spec, int num_dofs) {
+  switch (spec.term) {
     case ObsTerm::kBaseLinVel:
     case ObsTerm::kBaseAngVel:
     case ObsTerm::kProjectedGravity:
@@ -24,7 +30,9 @@ int ObsTermWidth(ObsTerm term, int num_dofs) {
     case ObsTerm::kBaseQuat:
       return 4;
     case ObsTerm::kCommands:
-      return 2;
+      return static_cast<int>(spec.components.size());
+    case ObsTerm::kConstant:
+      return static_cast<int>(spec.values.size());
     default:
       return num_dofs;
   }
@@ -34,7 +42,7 @@ std::vector<ObsSlice> ObservationLayout(const std::vector<ObsTermSpec>& terms, i
   std::vector<ObsSlice> out;
   int at = 0;
   for (const auto& t : terms) {
-    const int w = ObsTermWidth(t.term, num_dofs);
+    const int w = ObsTermWidth(t, num_dofs);
     out.push_back({ObsTermName(t.term), at, at + w});
     at += w;
   }
@@ -43,7 +51,7 @@ std::vector<ObsSlice> ObservationLayout(const std::vector<ObsTermSpec>& terms, i
 
 int ObservationWidth(const std::vector<ObsTermSpec>& terms, int num_dofs) {
   int n = 0;
-  for (const auto& t : terms) n += ObsTermWidth(t.term, num_dofs);
+  for (const auto& t : terms) n += ObsTermWidth(t, num_dofs);
   return n;
 }
 
@@ -51,7 +59,7 @@ ObservationBuilder::ObservationBuilder(std::vector<ObsTermSpec> terms, Eigen::Ve
                                        double clip_observations)
     : terms_(std::move(terms)), q_default_(std::move(q_default)), clip_(clip_observations) {
   for (const auto& t : terms_) {
-    const int w = ObsTermWidth(t.term, num_dofs());
+    const int w = ObsTermWidth(t, num_dofs());
     if (t.scale.size() == 1) {
       scales_.push_back(Eigen::VectorXd::Constant(w, t.scale[0]));
     } else if (static_cast<int>(t.scale.size()) == w) {
@@ -96,7 +104,22 @@ void ObservationBuilder::Build(const sim::RobotState& state, const ObsInputs& in
         out = state.QuaternionXyzw();
         break;
       case ObsTerm::kCommands:
-        out << inputs.command.vx_m_s, inputs.command.yaw_rate_rad_s;
+        for (size_t c = 0; c < terms_[i].components.size(); ++c) {
+          switch (terms_[i].components[c]) {
+            case CommandComponent::kVx:
+              out[c] = inputs.command.vx_m_s;
+              break;
+            case CommandComponent::kVy:
+              out[c] = 0.0;  // solobench commands no lateral speed
+              break;
+            case CommandComponent::kYawRate:
+              out[c] = inputs.command.yaw_rate_rad_s;
+              break;
+          }
+        }
+        break;
+      case ObsTerm::kConstant:
+        out = Eigen::Map<const Eigen::VectorXd>(terms_[i].values.data(), out.size());
         break;
       case ObsTerm::kDofPos:
         CheckSize("joint position", state.q.size(), n);
@@ -115,6 +138,11 @@ void ObservationBuilder::Build(const sim::RobotState& state, const ObsInputs& in
         CheckSize("previous target", inputs.previous_targets ? inputs.previous_targets->size() : 0,
                   n);
         out = *inputs.previous_targets;
+        break;
+      case ObsTerm::kPreviousPositions:
+        CheckSize("previous position",
+                  inputs.previous_positions ? inputs.previous_positions->size() : 0, n);
+        out = *inputs.previous_positions;
         break;
     }
     out = out.cwiseProduct(scale).cwiseMax(-clip_).cwiseMin(clip_);

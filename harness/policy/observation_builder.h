@@ -7,13 +7,22 @@
 //   projected_gravity  3  gravity_R, unit gravity direction in R       (1.0)
 //   base_quat          4  q_WR as (x, y, z, w), sign as the simulator gives it (the paper's
 //                         solo9 actor reads the quaternion)
-//   commands           2  (forward speed m/s, yaw rate rad/s)          (legged_gym 2.0, 0.25)
+//   commands           c  the command's components the manifest lists, default (vx, yaw_rate):
+//                         vx forward speed m/s, vy lateral speed m/s (solobench commands none:
+//                         always 0), yaw_rate rad/s. Stock legged_gym observes (vx, vy,
+//                         yaw_rate) scaled (2, 2, 0.25); Isaac Lab the same three
+//   constant           k  fixed values: a skill or gait one-hot (the solo8 fork's 6-value skill
+//                         vector), a bias input
 //   dof_pos            n  q − q_default, joint order                   (1.0)
 //   dof_vel            n  dq                                           (0.05)
 //   actions            n  previous action, after clipping, before scaling (0 at episode start)
 //   previous_targets   n  previous joint position targets q*, rad = q_default + action_scale ·
 //                         previous action (the paper's "previous joint targets"; q_default at
 //                         episode start)
+//   previous_positions n  the joint angles measured at the previous control step, rad,
+//                         absolute (the angles of this step at episode start). Papers say
+//                         "previous positions" for either this or previous_targets: the
+//                         targets are what the policy asked for, these what the joints did
 // Each term is multiplied by its scale (one number, or one per component), the terms are
 // concatenated in manifest order, and the result is clipped to ±clip_observations.
 //
@@ -40,18 +49,31 @@ enum class ObsTerm {
   kDofVel,
   kActions,
   kPreviousTargets,
+  kPreviousPositions,
+  kConstant,
 };
+
+// Components of the commands term.
+enum class CommandComponent { kVx, kVy, kYawRate };
+const std::vector<std::string>& CommandComponentNames();  // "vx", "vy", "yaw_rate"
 
 // Names in ObsTerm order: "base_lin_vel", ..., "previous_targets".
 const std::vector<std::string>& ObsTermNames();
 const std::string& ObsTermName(ObsTerm term);
-// Values the term contributes for a robot with `num_dofs` joints.
-int ObsTermWidth(ObsTerm term, int num_dofs);
-
 struct ObsTermSpec {
+  ObsTermSpec() = default;
+  ObsTermSpec(ObsTerm t, std::vector<double> s) : term(t), scale(std::move(s)) {}
+
   ObsTerm term = ObsTerm::kBaseQuat;
   std::vector<double> scale{1.0};  // one value for every component, or one per component
+  // commands: which components, in order
+  std::vector<CommandComponent> components{CommandComponent::kVx, CommandComponent::kYawRate};
+  std::vector<double> values;  // constant: the values, before scaling
 };
+
+// Values the term contributes for a robot with `num_dofs` joints: fixed for the base terms, the
+// listed components for commands, the values for constant, else num_dofs.
+int ObsTermWidth(const ObsTermSpec& spec, int num_dofs);
 
 // One term's place in the vector, for `policy info`: values [begin, end).
 struct ObsSlice {
@@ -64,8 +86,9 @@ int ObservationWidth(const std::vector<ObsTermSpec>& terms, int num_dofs);
 // What the observation reads besides the robot state.
 struct ObsInputs {
   episode::CommandSample command;
-  const Eigen::VectorXd* previous_action = nullptr;   // n values
-  const Eigen::VectorXd* previous_targets = nullptr;  // n values, rad
+  const Eigen::VectorXd* previous_action = nullptr;     // n values
+  const Eigen::VectorXd* previous_targets = nullptr;    // n values, rad
+  const Eigen::VectorXd* previous_positions = nullptr;  // n values, rad
 };
 
 class ObservationBuilder {

@@ -30,7 +30,8 @@ namespace {
 // Per-episode state: the network's buffers and what the next observation reads.
 struct OnnxState : episode::PolicyState {
   OnnxModel::Workspace workspace;
-  Eigen::VectorXd obs, raw, action, previous_action, previous_targets;
+  Eigen::VectorXd obs, raw, action, previous_action, previous_targets, previous_positions;
+  bool first_step = true;  // previous_positions is this step's angles until one has passed
 };
 
 PolicyFiles FilesFor(const episode::PolicySpec& spec) {
@@ -92,7 +93,12 @@ void OnnxPolicy::Act(episode::PolicyState& state, const sim::RobotState& observe
                      std::vector<sim::JointCommand>* out) const {
   auto& s = static_cast<OnnxState&>(state);
   const PolicyManifest& m = files_.manifest;
-  builder_.Build(observed, {command, &s.previous_action, &s.previous_targets}, s.obs.data());
+  if (s.first_step) s.previous_positions = observed.q;
+  builder_.Build(observed,
+                 {command, &s.previous_action, &s.previous_targets, &s.previous_positions},
+                 s.obs.data());
+  s.previous_positions = observed.q;
+  s.first_step = false;
   files_.model->Evaluate(s.workspace, s.obs.data(), s.raw.data());
   s.action = s.raw.cwiseMax(-m.clip_actions).cwiseMin(m.clip_actions);
   const int n = builder_.num_dofs();

@@ -94,14 +94,16 @@ TEST(PolicyManifest, BadEnumsListTheAllowedValues) {
   j["observation"][0]["term"] = "height_scan";
   j["action"] = "velocity";
   const std::string f = kFile.string();
-  EXPECT_EQ(ErrorOf(j),
-            f + ": /backend: expected one of \"onnx\", got string \"torchscript\"\n" + f +
-                ": /observation/0/term: expected one of \"base_lin_vel\", \"base_ang_vel\", "
-                "\"projected_gravity\", \"base_quat\", \"commands\", \"dof_pos\", \"dof_vel\", "
-                "\"actions\", \"previous_targets\", got string \"height_scan\"\n" +
-                f +
-                ": /action: expected one of \"position_offset\", \"torque\", got string "
-                "\"velocity\"");
+  EXPECT_EQ(
+      ErrorOf(j),
+      f + ": /backend: expected one of \"onnx\", got string \"torchscript\"\n" + f +
+          ": /observation/0/term: expected one of \"base_lin_vel\", \"base_ang_vel\", "
+          "\"projected_gravity\", \"base_quat\", \"commands\", \"dof_pos\", \"dof_vel\", "
+          "\"actions\", \"previous_targets\", \"previous_positions\", \"constant\", got string "
+          "\"height_scan\"\n" +
+          f +
+          ": /action: expected one of \"position_offset\", \"torque\", got string "
+          "\"velocity\"");
 }
 
 TEST(PolicyManifest, TypesRangesAndScalesAllAtOnce) {
@@ -116,8 +118,8 @@ TEST(PolicyManifest, TypesRangesAndScalesAllAtOnce) {
   const std::string f = kFile.string();
   EXPECT_EQ(ErrorOf(j),
             f + ": /gait: expected a non-empty string, got 3\n" + f +
-                ": /observation/3/scale: expected an array of 2 numbers (forward speed, yaw "
-                "rate), got 2.0\n" +
+                ": /observation/3/scale: expected an array of 2 numbers (vx, yaw_rate), got "
+                "2.0\n" +
                 f +
                 ": /observation/4/scale: expected a number or an array of 8 numbers, got an "
                 "array\n" +
@@ -198,10 +200,69 @@ TEST(PolicyManifest, UnreadableAndUnparsableFiles) {
     ParsePolicyManifest("{\"robot\": ", kFile);
     FAIL();
   } catch (const std::runtime_error& e) {
-    EXPECT_EQ(std::string(e.what()).rfind(kFile.string() + ": expected valid JSON, got parse error", 0),
-              0u)
+    EXPECT_EQ(
+        std::string(e.what()).rfind(kFile.string() + ": expected valid JSON, got parse error", 0),
+        0u)
         << e.what();
   }
+}
+
+// Stock legged_gym observes commands[:, :3] scaled (2, 2, 0.25): a solo8 actor of 36 inputs.
+// The solo8 fork observes one command and a 6-value skill one-hot: 40.
+TEST(PolicyManifest, CommandComponentsAndConstantTerms) {
+  Json stock = Solo8();
+  stock["observation"][3] = {
+      {"term", "commands"}, {"components", {"vx", "vy", "yaw_rate"}}, {"scale", {2.0, 2.0, 0.25}}};
+  const PolicyManifest m = ParsePolicyManifest(stock.dump(), kFile);
+  EXPECT_EQ(m.observation_width(), 36);
+  EXPECT_EQ(m.observation[3].components,
+            (std::vector<CommandComponent>{CommandComponent::kVx, CommandComponent::kVy,
+                                           CommandComponent::kYawRate}));
+  EXPECT_EQ(PolicyManifestToJson(m), stock);
+
+  Json fork = Solo8();
+  fork["observation"][3] = {{"term", "commands"}, {"components", {"vx"}}, {"scale", {2.0}}};
+  fork["observation"].insert(fork["observation"].begin() + 4,
+                             Json{{"term", "constant"}, {"one_hot", {{"size", 6}, {"index", 2}}}});
+  const PolicyManifest f = ParsePolicyManifest(fork.dump(), kFile);
+  EXPECT_EQ(f.observation_width(), 40);
+  EXPECT_EQ(f.observation[4].values, (std::vector<double>{0, 0, 1, 0, 0, 0}));
+  // the one-hot is written back as its values, which read back the same
+  const Json back = PolicyManifestToJson(f);
+  EXPECT_EQ(back["observation"][4]["values"], Json({0.0, 0.0, 1.0, 0.0, 0.0, 0.0}));
+  EXPECT_EQ(ParsePolicyManifest(back.dump(), kFile).observation_width(), 40);
+}
+
+TEST(PolicyManifest, BadComponentsAndConstantsSayWhatIsWrong) {
+  const std::string f = kFile.string();
+  Json j = Solo8();
+  j["observation"][3] = {
+      {"term", "commands"}, {"components", {"vx", "heading", "vx"}}, {"scale", {1.0, 1.0}}};
+  j["observation"][6] = {{"term", "constant"}, {"one_hot", {{"size", 6}, {"index", 6}}}};
+  j["observation"].push_back({{"term", "constant"}});
+  j["observation"].push_back({{"term", "constant"}, {"values", Json::array()}});
+  j["observation"].push_back({{"term", "dof_pos"}, {"scale", 1.0}, {"components", {"vx"}}});
+  const std::string e = ErrorOf(j);
+  EXPECT_NE(e.find(f + ": /observation/3/components/1: expected one of \"vx\", \"vy\", "
+                       "\"yaw_rate\", got string \"heading\""),
+            std::string::npos)
+      << e;
+  EXPECT_NE(e.find(f + ": /observation/3/components/2: expected a component not listed before"),
+            std::string::npos)
+      << e;
+  EXPECT_NE(e.find(f + ": /observation/6/one_hot: expected whole numbers with 0 <= index < size"),
+            std::string::npos)
+      << e;
+  EXPECT_NE(e.find(f + ": /observation/7: expected a constant with either \"values\" or "
+                       "\"one_hot\", got neither"),
+            std::string::npos)
+      << e;
+  EXPECT_NE(e.find(f + ": /observation/8/values: expected a non-empty array of numbers"),
+            std::string::npos)
+      << e;
+  EXPECT_NE(e.find(f + ": /observation/9/components: expected one of the keys term, scale"),
+            std::string::npos)
+      << e;
 }
 
 }  // namespace

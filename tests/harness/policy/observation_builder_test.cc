@@ -160,5 +160,44 @@ TEST(ObservationBuilder, PerComponentScalesAndSizeErrors) {
   }
 }
 
+// Stock legged_gym's commands (vx, vy, yaw rate) scaled (2, 2, 0.25) and the solo8 fork's one
+// command with a skill one-hot: the components in the manifest's order, vy always 0.
+TEST(ObservationBuilder, CommandComponentsAndConstants) {
+  ObsTermSpec commands(ObsTerm::kCommands, {2.0, 2.0, 0.25});
+  commands.components = {CommandComponent::kVx, CommandComponent::kVy, CommandComponent::kYawRate};
+  ObsTermSpec yaw_first(ObsTerm::kCommands, {1.0});
+  yaw_first.components = {CommandComponent::kYawRate, CommandComponent::kVx};
+  ObsTermSpec skill(ObsTerm::kConstant, {3.0});
+  skill.values = {0, 0, 1, 0, 0, 0};
+  const ObservationBuilder b({commands, yaw_first, skill}, Eigen::VectorXd::Zero(8), 2.5);
+  EXPECT_EQ(b.size(), 3 + 2 + 6);
+  sim::RobotState state;
+  ObsInputs inputs;
+  inputs.command = {0.6, -0.4};
+  std::vector<double> obs(b.size());
+  b.Build(state, inputs, obs.data());
+  ExpectValues(obs, {1.2, 0.0, -0.1, -0.4, 0.6, 0, 0, 2.5, 0, 0, 0});  // 3 clipped to 2.5
+  const auto layout = b.Layout();
+  ASSERT_EQ(layout.size(), 3u);
+  EXPECT_EQ(layout[2].name, "constant");
+  EXPECT_EQ(layout[2].begin, 5);
+  EXPECT_EQ(layout[2].end, 11);
+}
+
+TEST(ObservationBuilder, PreviousPositionsAreAbsoluteAngles) {
+  const Eigen::VectorXd q0 = Eigen::VectorXd::Constant(2, 0.7);
+  const ObservationBuilder b({{ObsTerm::kPreviousPositions, {2.0}}}, q0, 100);
+  sim::RobotState state;
+  state.q = Eigen::VectorXd::Constant(2, 1.0);
+  const Eigen::VectorXd previous = (Eigen::VectorXd(2) << 0.25, -0.5).finished();
+  ObsInputs inputs;
+  inputs.previous_positions = &previous;
+  std::vector<double> obs(2);
+  b.Build(state, inputs, obs.data());
+  ExpectValues(obs, {0.5, -1.0});  // not relative to q0, and not this step's angles
+  inputs.previous_positions = nullptr;
+  EXPECT_THROW(b.Build(state, inputs, obs.data()), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace solobench::policy

@@ -100,6 +100,36 @@ TEST(OnnxPolicy, RegisteredBackendMakesPositionTargetsWithManifestGains) {
   }
 }
 
+// previous_positions: the joint angles of the previous control step, this step's at the start.
+TEST(OnnxPolicy, PreviousPositionsLagOneStep) {
+  std::vector<std::tuple<int, int, double>> identity;
+  for (int j = 0; j < 9; ++j) identity.emplace_back(j, j, 1.0);
+  OnnxBuilder net = Linear(9, 9, identity);
+  const fs::path file = WritePolicy("previous_positions", net, [](Json& j) {
+    j["observation"] = Json::array({{{"term", "previous_positions"}, {"scale", 1.0}}});
+  });
+  const sim::RobotModel robot = sim::LoadRobotModel(kRobots, "solo9");
+  episode::PolicySpec spec;
+  spec.backend = "onnx";
+  spec.file = file.string();
+  const OnnxPolicy policy(spec, robot);
+  auto state = policy.NewEpisode();
+  sim::RobotState observed;
+  observed.dq = Eigen::VectorXd::Zero(9);
+  const Eigen::VectorXd q_default = ManifestDefaultPose(policy.manifest(), robot);
+  std::vector<Eigen::VectorXd> q = {Eigen::VectorXd::Constant(9, 0.1),
+                                    Eigen::VectorXd::Constant(9, -0.2),
+                                    Eigen::VectorXd::LinSpaced(9, 0.0, 0.8)};
+  std::vector<sim::JointCommand> out;
+  for (size_t step = 0; step < q.size(); ++step) {
+    observed.q = q[step];
+    policy.Act(*state, observed, {0.5, 0.0}, &out);
+    const Eigen::VectorXd& seen = q[step == 0 ? 0 : step - 1];
+    for (int j = 0; j < 9; ++j)
+      EXPECT_DOUBLE_EQ(out[j].q_target_rad, q_default[j] + 0.5 * seen[j]) << step << " " << j;
+  }
+}
+
 TEST(OnnxPolicy, TorqueActionsClipAndScale) {
   // layout: commands 0-1, dof_pos 2-10, dof_vel 11-19, actions 20-28
   auto model = Linear(29, 9, {{0, 2, 1000.0}, {3, 2, -2.0}, {1, 20, 1.0}});
