@@ -48,7 +48,9 @@ EpisodeOutcome RunEpisode(const sim::RobotModel& model, const Policy& policy,
                           const EpisodeSpec& spec, uint64_t seed, const EpisodeOptions& options) {
   if (!(spec.duration_s > 0))
     throw std::invalid_argument("duration_s must be > 0, got " + std::to_string(spec.duration_s));
-  sim::Simulation sim(model, spec.sim, seed);
+  sim::SimulationSpec sim_spec = spec.sim;
+  if (const auto pose = policy.default_pose_rad()) sim_spec.default_pose_rad = *pose;
+  sim::Simulation sim(model, sim_spec, seed);
   CommandSource commands(spec.commands, sim.state());
   const auto state = policy.NewEpisode();
 

@@ -42,6 +42,10 @@ class Policy {
   // The control rate the policy was made for (Hz), when its files say: a scenario at another
   // rate is refused before any episode, since the policy's dynamics assume its own.
   virtual std::optional<double> control_hz() const { return std::nullopt; }
+  // The joint angles (joint order, rad) the policy's observations and actions are relative to,
+  // when its files name them instead of robot.json's: episodes spawn in them, so that the first
+  // observation and targets are the ones the policy was trained to see.
+  virtual std::optional<Eigen::VectorXd> default_pose_rad() const { return std::nullopt; }
   // Fills `out` (one per joint, joint order). Must not keep references to its arguments.
   virtual void Act(PolicyState& state, const sim::RobotState& observed,
                    const CommandSample& command, std::vector<sim::JointCommand>* out) const = 0;

@@ -52,6 +52,10 @@ class OnnxPolicy : public episode::Policy {
   const OnnxModel& model() const { return *files_.model; }
   const ObservationBuilder& observation() const { return builder_; }
   // The rate the policy was trained at (the manifest's control_hz).
+  std::optional<Eigen::VectorXd> default_pose_rad() const override {
+    if (files_.manifest.default_pose_rad.empty()) return std::nullopt;
+    return q_default_;
+  }
   std::optional<double> control_hz() const override { return files_.manifest.control_hz; }
   double kp_Nm_per_rad() const { return kp_; }
   double kd_Nm_s_per_rad() const { return kd_; }

@@ -27,9 +27,12 @@ Simulation::Simulation(const RobotModel& model, const SimulationSpec& spec, uint
 
   // spawn: legged_gym places the root at env origin + offset with the default pose (joint
   // angles scaled); we lift it so the lowest foot clears the highest ground under any foot
+  if (spec.default_pose_rad.size() != 0 && spec.default_pose_rad.size() != model.num_dofs())
+    throw std::invalid_argument("default_pose_rad: expected " + std::to_string(model.num_dofs()) +
+                                " joint angles, got " +
+                                std::to_string(spec.default_pose_rad.size()));
   Eigen::VectorXd q(model.num_dofs());
-  for (int j = 0; j < model.num_dofs(); ++j)
-    q[j] = model.joints[j].default_rad * params_.joint_angle_scale[j];
+  for (int j = 0; j < model.num_dofs(); ++j) q[j] = DefaultAngle(j) * params_.joint_angle_scale[j];
   Eigen::Isometry3d X_WR = Eigen::Isometry3d::Identity();
   X_WR.rotate(Eigen::AngleAxisd(params_.spawn_yaw_rad, Eigen::Vector3d::UnitZ()));
   X_WR.translation() = Eigen::Vector3d(terrain_info_.spawn_x_m + params_.spawn_offset_m.x(),
@@ -53,10 +56,15 @@ Simulation::Simulation(const RobotModel& model, const SimulationSpec& spec, uint
   state_ = Observe(*world_);
 }
 
+double Simulation::DefaultAngle(int j) const {
+  return spec_.default_pose_rad.size() != 0 ? spec_.default_pose_rad[j]
+                                            : model_.joints[j].default_rad;
+}
+
 std::vector<JointCommand> Simulation::HoldDefaultPose() const {
   std::vector<JointCommand> cmd(model_.num_dofs());
   for (int j = 0; j < model_.num_dofs(); ++j) {
-    cmd[j].q_target_rad = model_.joints[j].default_rad;
+    cmd[j].q_target_rad = DefaultAngle(j);
     cmd[j].kp_Nm_per_rad = model_.spec.standing_kp_Nm_per_rad;
     cmd[j].kd_Nm_s_per_rad = model_.spec.standing_kd_Nm_s_per_rad;
   }

@@ -27,6 +27,9 @@ struct SimulationSpec {
   std::vector<PushSpec> pushes;
   TerminationSpec termination;
   double spawn_clearance_m = 0.005;  // feet start this far above the highest ground below them
+  // The pose the robot spawns and first stands in, joint order, rad; empty: robot.json's
+  // default pose. A policy whose manifest names its own default pose sets it.
+  Eigen::VectorXd default_pose_rad;
   int solver_iterations = 10;
 };
 
@@ -51,6 +54,8 @@ class Simulation {
 
   // PD commands that hold the robot's default pose with its standing gains.
   std::vector<JointCommand> HoldDefaultPose() const;
+  // Joint j's angle in the default pose: the spec's default_pose_rad, else robot.json's, rad.
+  double DefaultAngle(int j) const;
 
  private:
   const RobotModel& model_;

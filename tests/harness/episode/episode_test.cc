@@ -51,6 +51,32 @@ TEST(Episode, PdHoldSurvivesAndRecordsEveryControlStep) {
   EXPECT_NEAR(out.metrics.at("yaw_rate_mae_rad_s"), 0.4, 0.05);
 }
 
+// A policy trained around its own default pose (the solo8 fork's hind legs at −1.0 / +2.0)
+// spawns in it: its first observation is the pose its training started from.
+class OwnPose : public Hold {
+ public:
+  OwnPose(const sim::RobotModel& m, Eigen::VectorXd pose) : Hold(m), pose_(std::move(pose)) {}
+  std::optional<Eigen::VectorXd> default_pose_rad() const override { return pose_; }
+
+ private:
+  Eigen::VectorXd pose_;
+};
+
+TEST(Episode, APolicysOwnDefaultPoseIsWhereItSpawns) {
+  const sim::RobotModel m = sim::LoadRobotModel(kRobots, "solo8");
+  Eigen::VectorXd pose(8);
+  pose << 0.8, -1.6, 0.8, -1.6, -1.0, 2.0, -1.0, 2.0;
+  EpisodeSpec spec;
+  spec.duration_s = 0.1;
+  const EpisodeOutcome own = RunEpisode(m, OwnPose(m, pose), spec, 1);
+  const EpisodeOutcome robots = RunEpisode(m, Hold(m), spec, 1);
+  for (int j = 0; j < 8; ++j) {
+    EXPECT_NEAR(own.trajectory.samples[0].q[j], pose[j], 1e-9) << j;
+    EXPECT_NEAR(robots.trajectory.samples[0].q[j], m.joints[j].default_rad, 1e-9) << j;
+  }
+  EXPECT_GT(std::abs(pose[5] - m.joints[5].default_rad), 1.0);  // the hind knees differ
+}
+
 // A policy that goes NaN at a given control step.
 class NanAt : public Policy {
  public:

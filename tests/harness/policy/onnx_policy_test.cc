@@ -130,6 +130,25 @@ TEST(OnnxPolicy, PreviousPositionsLagOneStep) {
   }
 }
 
+TEST(OnnxPolicy, AManifestDefaultPoseIsTheSpawnPose) {
+  OnnxBuilder net = Linear(33, 9, {});
+  const sim::RobotModel robot = sim::LoadRobotModel(kRobots, "solo9");
+  const fs::path plain = WritePolicy("pose_plain", net);
+  const fs::path own = WritePolicy("pose_own", net, [&](Json& j) {
+    Json pose = Json::object();
+    for (int k = 0; k < 9; ++k) pose[robot.joints[k].name] = 0.05 * k;
+    j["default_pose_rad"] = pose;
+  });
+  episode::PolicySpec spec;
+  spec.backend = "onnx";
+  spec.file = plain.string();
+  EXPECT_FALSE(OnnxPolicy(spec, robot).default_pose_rad().has_value());
+  spec.file = own.string();
+  const auto pose = OnnxPolicy(spec, robot).default_pose_rad();
+  ASSERT_TRUE(pose.has_value());
+  for (int k = 0; k < 9; ++k) EXPECT_DOUBLE_EQ((*pose)[k], 0.05 * k);
+}
+
 TEST(OnnxPolicy, TorqueActionsClipAndScale) {
   // layout: commands 0-1, dof_pos 2-10, dof_vel 11-19, actions 20-28
   auto model = Linear(29, 9, {{0, 2, 1000.0}, {3, 2, -2.0}, {1, 20, 1.0}});
