@@ -7,7 +7,7 @@
 namespace solobench::episode {
 
 const std::vector<std::string>& CommandKindNames() {
-  static const std::vector<std::string> names = {"constant", "schedule", "waypoints"};
+  static const std::vector<std::string> names = {"constant", "schedule", "waypoints", "heading"};
   return names;
 }
 
@@ -16,7 +16,7 @@ CommandKind ParseCommandKind(const std::string& name) {
   for (size_t i = 0; i < names.size(); ++i)
     if (names[i] == name) return static_cast<CommandKind>(i);
   throw std::invalid_argument("unknown command kind \"" + name +
-                              "\" (allowed: constant, schedule, waypoints)");
+                              "\" (allowed: constant, schedule, waypoints, heading)");
 }
 
 void ValidateCommandSpec(const CommandSpec& spec) {
@@ -26,6 +26,11 @@ void ValidateCommandSpec(const CommandSpec& spec) {
     for (size_t i = 1; i < spec.schedule.size(); ++i)
       if (!(spec.schedule[i].start_s > spec.schedule[i - 1].start_s))
         fail("schedule start_s must increase, segment " + std::to_string(i));
+  }
+  if (spec.kind == CommandKind::kHeading) {
+    if (!std::isfinite(spec.heading.heading_rad)) fail("heading heading_rad must be finite");
+    if (!(spec.heading.gain_per_s > 0)) fail("heading gain_per_s must be > 0");
+    if (!(spec.heading.max_yaw_rate_rad_s > 0)) fail("heading max_yaw_rate_rad_s must be > 0");
   }
   if (spec.kind == CommandKind::kWaypoints) {
     const WaypointSpec& w = spec.waypoints;
@@ -61,6 +66,12 @@ CommandSample CommandSource::At(double t_s, const sim::RobotState& state) {
       for (const auto& seg : spec_.schedule)
         if (t_s + 1e-9 >= seg.start_s) c = {seg.vx_m_s, seg.yaw_rate_rad_s};
       return c;
+    }
+    case CommandKind::kHeading: {
+      const HeadingSpec& h = spec_.heading;
+      const double err = WrapPi(start_yaw_rad_ + h.heading_rad - Yaw(state.q_WR));
+      return {spec_.vx_m_s,
+              std::clamp(h.gain_per_s * err, -h.max_yaw_rate_rad_s, h.max_yaw_rate_rad_s)};
     }
     case CommandKind::kWaypoints:
       break;

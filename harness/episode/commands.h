@@ -7,6 +7,10 @@
 //              forward-speed and yaw-rate commands. Waypoints are given in the robot's start
 //              frame (x forward, y left, origin at the spawn point, heading at spawn yaw), so
 //              a course means the same thing wherever the randomized spawn puts the robot.
+//   heading    legged_gym's default heading_command mode: a constant forward speed, and the
+//              yaw rate clip(gain · wrap(target heading − heading), ±max) towards a heading
+//              given in the start frame (0: the heading at spawn); legged_gym's gain 0.5 and
+//              clip ±1 rad/s are the defaults, so its play setting can be reproduced.
 #pragma once
 
 #include <Eigen/Core>
@@ -22,8 +26,9 @@ struct CommandSample {
   double yaw_rate_rad_s = 0;  // about world z
 };
 
-enum class CommandKind { kConstant, kSchedule, kWaypoints };
-const std::vector<std::string>& CommandKindNames();     // "constant", "schedule", "waypoints"
+enum class CommandKind { kConstant, kSchedule, kWaypoints, kHeading };
+// "constant", "schedule", "waypoints", "heading"
+const std::vector<std::string>& CommandKindNames();
 CommandKind ParseCommandKind(const std::string& name);  // throws listing the allowed names
 
 struct CommandSegment {
@@ -41,12 +46,19 @@ struct WaypointSpec {
   bool loop = false;                      // go back to the first point after the last
 };
 
+struct HeadingSpec {
+  double heading_rad = 0;           // target, in the start frame (+ left of the spawn heading)
+  double gain_per_s = 0.5;          // yaw rate per rad of heading error (legged_gym 0.5)
+  double max_yaw_rate_rad_s = 1.0;  // clip (legged_gym ±1)
+};
+
 struct CommandSpec {
   CommandKind kind = CommandKind::kConstant;
   double vx_m_s = 0;                     // constant
   double yaw_rate_rad_s = 0;             // constant
   std::vector<CommandSegment> schedule;  // sorted by start_s; before the first: zero
   WaypointSpec waypoints;
+  HeadingSpec heading;  // heading (forward speed: vx_m_s)
 };
 
 // Throws std::invalid_argument naming the field when the spec cannot be followed.

@@ -102,12 +102,20 @@ void Visit(episode::WaypointSpec& s, V& v) {
 }
 
 template <class V>
+void Visit(episode::HeadingSpec& s, V& v) {
+  v("heading_rad", s.heading_rad);
+  v("gain_per_s", s.gain_per_s);
+  v("max_yaw_rate_rad_s", s.max_yaw_rate_rad_s);
+}
+
+template <class V>
 void Visit(episode::CommandSpec& s, V& v) {
   v("kind", s.kind);
   v("vx_m_s", s.vx_m_s);
   v("yaw_rate_rad_s", s.yaw_rate_rad_s);
   v("schedule", s.schedule);
   v("waypoints", s.waypoints);
+  v("heading", s.heading);
 }
 
 template <class V>

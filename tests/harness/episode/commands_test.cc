@@ -42,6 +42,29 @@ TEST(Commands, InvalidSpecsNameTheProblem) {
   EXPECT_THROW(ParseCommandKind("teleport"), std::invalid_argument);
 }
 
+// legged_gym's heading_command: yaw rate = clip(0.5 · wrap(target − heading), ±1), the target
+// in the start frame.
+TEST(Commands, HeadingCommandAsLeggedGymComputesIt) {
+  CommandSpec h;
+  h.kind = CommandKind::kHeading;
+  h.vx_m_s = 0.4;
+  h.heading.heading_rad = 0.5;
+  CommandSource source(h, At(2, 3, 0.3));  // spawned facing 0.3 rad: the target is 0.8
+  EXPECT_EQ(source.At(0, At(2, 3, 0.3)).vx_m_s, 0.4);
+  EXPECT_NEAR(source.At(0, At(2, 3, 0.3)).yaw_rate_rad_s, 0.25, 1e-12);
+  EXPECT_NEAR(source.At(1, At(2, 3, 0.8)).yaw_rate_rad_s, 0.0, 1e-12);
+  EXPECT_NEAR(source.At(1, At(2, 3, -2.0)).yaw_rate_rad_s, 1.0, 1e-12);  // clipped
+  // the error is wrapped: 3.1 → −3.1 is a short step left, not most of a turn right
+  h.heading.heading_rad = 3.1;
+  CommandSource wrap(h, At(0, 0, 0));
+  EXPECT_NEAR(wrap.At(0, At(0, 0, -3.1)).yaw_rate_rad_s, 0.5 * std::remainder(3.1 + 3.1, 2 * M_PI),
+              1e-12);
+  EXPECT_LT(wrap.At(0, At(0, 0, -3.1)).yaw_rate_rad_s, 0.0);
+  EXPECT_EQ(ParseCommandKind("heading"), CommandKind::kHeading);
+  h.heading.gain_per_s = 0;
+  EXPECT_THROW(ValidateCommandSpec(h), std::invalid_argument);
+}
+
 // A unicycle that does exactly what it is told follows the square through every corner.
 TEST(Commands, WaypointFollowerDrivesAUnicycleRoundASquare) {
   CommandSpec w;
