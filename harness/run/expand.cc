@@ -41,6 +41,8 @@ std::string ScenarioHash(const scenario::ScenarioSpec& spec) {
   // leaving them out keeps stored results findable.
   for (const char* key : {"summary_metrics", "paper_table", "table_note"})
     text["outputs"].erase(key);
+  // likewise the heading command's settings, which only a heading command reads
+  if (text["commands"].value("kind", "") != "heading") text["commands"].erase("heading");
   return core::HashHex(text.dump());
 }
 

@@ -64,6 +64,20 @@ TEST(Expand, HashesIgnoreWhatDecidesNoEpisode) {
   EXPECT_NE(Expand(longer)[0].job_hash, base[0].job_hash);
 }
 
+// A heading command's settings decide episodes only under a heading command.
+TEST(Expand, HeadingSettingsCountOnlyForAHeadingCommand) {
+  const auto with = [](const std::string& commands) {
+    std::string text = kGrid;
+    text.replace(text.find("\"episodes\": 2"), 13, "\"episodes\": 2, \"commands\": " + commands);
+    return Expand(text)[0].job_hash;
+  };
+  const std::string base = Expand(kGrid)[0].job_hash;
+  EXPECT_EQ(with(R"({"kind": "constant", "heading": {"heading_rad": 1.0}})"), base);
+  const std::string heading = with(R"({"kind": "heading"})");
+  EXPECT_NE(heading, base);
+  EXPECT_NE(with(R"({"kind": "heading", "heading": {"heading_rad": 1.0}})"), heading);
+}
+
 TEST(Expand, AShardKeepsEveryNthJobWithItsIndex) {
   ExpandOptions shard;
   shard.shard_index = 2;

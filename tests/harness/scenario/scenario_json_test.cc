@@ -56,7 +56,8 @@ TEST(ScenarioJsonTest, CommandsRoundTrip) {
                  {"start_s": 2.0, "vx_m_s": 0.4, "yaw_rate_rad_s": -0.1}],
     "waypoints": {"points_m": [[1.0, 0.0], [1.0, 1.0]], "speed_m_s": 0.4,
                   "max_yaw_rate_rad_s": 0.6, "yaw_gain_per_s": 2.0, "reach_radius_m": 0.3,
-                  "loop": true}})");
+                  "loop": true},
+    "heading": {"heading_rad": 1.2, "gain_per_s": 0.7, "max_yaw_rate_rad_s": 0.8}})");
 }
 
 TEST(ScenarioJsonTest, PushRoundTrips) {
@@ -124,6 +125,7 @@ ScenarioSpec Sample() {
   s.commands.yaw_rate_rad_s = 0.1;
   s.commands.schedule = {{1.0, 0.2, 0.1}, {2.0, 0.4, -0.1}};
   s.commands.waypoints = {{{1.0, 0.0}, {1.0, 1.0}}, 0.4, 0.6, 2.0, 0.3, true};
+  s.commands.heading = {1.2, 0.7, 0.8};
   s.disturbances = {{sim::PushKind::kForce, 1.0, Distribution::Uniform(10, 15),
                      Distribution::Uniform(-5, 5), Distribution::Constant(2), 0.2}};
   s.randomization.preset = RandomizationPreset::kPaperTableI;

@@ -144,7 +144,7 @@ TEST(SchemaTest, ExpectedTexts) {
   EXPECT_EQ(ScenarioSchema::Expected(Node({"seed"})), "integer in [0, 9007199254740991]");
   EXPECT_EQ(ScenarioSchema::Expected(Node({"terrain", "steps", "quantize"})), "boolean");
   EXPECT_EQ(ScenarioSchema::Expected(Node({"commands", "kind"})),
-            "one of \"constant\", \"schedule\", \"waypoints\"");
+            "one of \"constant\", \"schedule\", \"waypoints\", \"heading\"");
   EXPECT_EQ(ScenarioSchema::Expected(Node({"gaits"})), "a non-empty array");
 }
 
