@@ -1,8 +1,6 @@
 #include "metrics/energy.h"
 
 #include <cmath>
-#include <stdexcept>
-#include <string>
 
 #include "metrics/tracking.h"
 #include "metrics/window.h"
@@ -13,15 +11,6 @@ namespace {
 // Below this the robot made no headway and a cost per distance means nothing (or is huge).
 constexpr double kMinDistance_m = 1e-2;
 }  // namespace
-
-double MechanicalPower(const TrajectorySample& sample) {
-  if (sample.tau.size() != sample.dq.size()) {
-    throw std::invalid_argument("MechanicalPower: sample at t = " + std::to_string(sample.t_s) +
-                                " has " + std::to_string(sample.tau.size()) + " torques but " +
-                                std::to_string(sample.dq.size()) + " joint velocities");
-  }
-  return sample.tau.cwiseProduct(sample.dq).cwiseAbs().sum();
-}
 
 double PathLengthXY(std::span<const TrajectorySample> samples) {
   double length = 0;

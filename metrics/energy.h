@@ -20,9 +20,6 @@ namespace solobench::metrics {
 
 inline constexpr double kStandardGravity_m_s2 = 9.81;  // legged_gym's and Bullet scenes' g
 
-// Σ_j |τ_j q̇_j| at one sample, W. Throws std::invalid_argument when tau and dq differ in size.
-double MechanicalPower(const TrajectorySample& sample);
-
 // Length of the root's path in the world xy plane, m: the sum of the steps between samples,
 // so a circle walked counts its circumference, not its net displacement.
 double PathLengthXY(std::span<const TrajectorySample> samples);

@@ -102,13 +102,16 @@ Figure BasePathFigure(const std::vector<TrajectorySeries>& series, double steady
         metrics::AnalyzeTurn(window, metrics::UnwrapAngles(heading));
     const metrics::CircleFit& fit = turn.fit;
     const bool circle = yaw && turn.circle && fit.center_W.allFinite();
-    std::string note = " (no circle: turned " + Num(turn.swept_angle_rad) + " rad)";
-    if (!yaw) note = " (no yaw_rad column)";
-    if (yaw && turn.circle != (std::abs(turn.swept_angle_rad) >= metrics::kMinSweptAngle_rad))
-      note = " (no circle: fit RMS " + Num(turn.fit_rms_m) + " m)";
-    if (std::isnan(turn.path_length_m))
+    std::string note;  // why a path has no circle drawn, in its key entry
+    if (!yaw) {
+      note = " (no yaw_rad column)";
+    } else if (std::isnan(turn.path_length_m)) {
       note = " (no fit: path < " + Num(metrics::kMinTurningPathLength_m) + " m)";
-    if (circle) note = "";
+    } else if (std::abs(turn.swept_angle_rad) < metrics::kMinSweptAngle_rad) {
+      note = " (no circle: turned " + Num(turn.swept_angle_rad) + " rad)";
+    } else if (!circle) {
+      note = " (no circle: fit RMS " + Num(turn.fit_rms_m) + " m)";
+    }
     items.push_back("data index " + std::to_string(path) + " using 1:2 with lines lw 1.5 lc " +
                     std::to_string(colour) + " title " + Quote(s.label + note));
     if (circle) {

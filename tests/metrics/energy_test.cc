@@ -14,16 +14,6 @@ namespace {
 using synthetic::MakeTrajectory;
 constexpr double kMassG = 2.5 * kStandardGravity_m_s2;  // MakeTrajectory's 2.5 kg
 
-TEST(Energy, MechanicalPowerSumsAbsoluteJointPowers) {
-  // 8 joints: |τ·q̇| = 2·0.5 + 1·2 + 4·0.25 = 4 W, the other joints idle; negative work counts
-  TrajectorySample s;
-  s.tau = s.dq = Eigen::VectorXd::Zero(8);
-  s.tau.head<3>() << 2.0, -1.0, 4.0;
-  s.dq.head<3>() << 0.5, 2.0, -0.25;
-  s.dq(5) = 3.0;  // moving without torque: no work
-  EXPECT_NEAR(MechanicalPower(s), 4.0, 1e-12);
-}
-
 TEST(Energy, CostOfTransportOfConstantPowerOverKnownDistance) {
   const Trajectory traj = MakeTrajectory(15.0, [](TrajectorySample& s) {
     synthetic::ConstantPower(s, 4.0);
@@ -39,7 +29,7 @@ TEST(Energy, CostOfTransportOfConstantPowerOverKnownDistance) {
 }
 
 // The work comes from the physics-rate integral, not from the torques at the samples: drives
-// that work only between samples (zero power at every sample) still cost.
+// that work only between samples (τ·q̇ = 0 at every sample: MakeTrajectory's zeros) still cost.
 TEST(Energy, WorkBetweenSamplesCounts) {
   const Trajectory traj = MakeTrajectory(15.0, [](TrajectorySample& s) {
     s.drive_work_j = 3.0 * s.t_s;  // τ·q̇ = 0 at each sample
@@ -47,7 +37,7 @@ TEST(Energy, WorkBetweenSamplesCounts) {
     s.p_WR.x() = 0.4 * s.t_s;
   });
   const EnergyMetrics m = ComputeEnergy(traj, 5.0);
-  EXPECT_EQ(MechanicalPower(traj.samples[300]), 0.0);
+  EXPECT_EQ(traj.samples[300].tau.cwiseProduct(traj.samples[300].dq).cwiseAbs().sum(), 0.0);
   EXPECT_NEAR(m.mean_power_w, 3.0, 1e-9);
   EXPECT_NEAR(m.cost_of_transport, 30.0 / (kMassG * 4.0), 1e-9);
 }
@@ -115,13 +105,6 @@ TEST(Energy, CostOfTransportNaNWhenNotMovingOrMassless) {
   massless.mass_kg = 0;
   EXPECT_TRUE(std::isnan(ComputeEnergy(massless, 5.0).cost_of_transport));
   EXPECT_TRUE(std::isnan(ComputeEnergy(MakeTrajectory(4.0), 5.0).mean_power_w));
-}
-
-TEST(Energy, MismatchedJointVectorsThrow) {
-  TrajectorySample s;
-  s.tau = Eigen::VectorXd::Zero(9);
-  s.dq = Eigen::VectorXd::Zero(8);
-  EXPECT_THROW(MechanicalPower(s), std::invalid_argument);
 }
 
 }  // namespace

@@ -62,7 +62,7 @@ inline void Heading(TrajectorySample& s, double yaw_rad, double yaw_rate_rad_s) 
 }
 
 // Drives working at a constant power_w since t = 0: drive_work_j = P·t, and the first joint
-// carries τ = P at q̇ = 1 so that the sample's instantaneous power agrees.
+// carries τ = P at q̇ = 1, as a sample of such a motion would show.
 inline void ConstantPower(TrajectorySample& s, double power_w) {
   s.drive_work_j = power_w * s.t_s;
   s.tau(0) = power_w;
