@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <random>
 #include <sstream>
@@ -190,34 +191,41 @@ TEST(Gait, ClassifierBands) {
   EXPECT_EQ(ClassifyGait(duty, {0.0, 0.5, 0.5, 0.0}, r), GaitType::kUnknown);
 }
 
-// Sliding the hind feet from a trot (lead 0) to a walk (lead 0.25) crosses trot, then unknown,
-// then walk, each once: the two-beat and four-beat bands never touch, so no rounding can turn
-// a trot into a walk.
+// The labels met, in order, as `pattern(x)` slides x from 0 to 0.25 at equal duty factors d.
+std::string LabelsAlong(double d, const std::function<FootArray(double)>& pattern) {
+  const FootArray duty = {d, d, d, d};
+  std::string labels;
+  for (int i = 0; i <= 2500; ++i) {
+    const std::string label = ToString(Ideal(duty, pattern(0.25 * i / 2500)));
+    if (labels.empty() || !labels.ends_with(label + " ")) labels += label + " ";
+  }
+  return labels;
+}
+
 // Splitting a bound's pairs (front feet s apart, hind feet too) turns it into the crawl's
 // four beats through unknown, each once.
 TEST(Gait, BoundToWalkCrossesUnknownOnce) {
   for (double d : {0.6, 0.65, 0.7}) {
-    const FootArray duty = {d, d, d, d};
-    std::string labels;
-    for (int i = 0; i <= 2500; ++i) {
-      const double split = 0.25 * i / 2500;
-      const std::string label = ToString(Ideal(duty, {0.0, split, 0.5, 0.5 + split}));
-      if (labels.empty() || !labels.ends_with(label + " ")) labels += label + " ";
-    }
-    EXPECT_EQ(labels, "bound unknown walk ") << d;
+    EXPECT_EQ(LabelsAlong(d,
+                          [](double s) {
+                            return FootArray{0.0, s, 0.5, 0.5 + s};
+                          }),
+              "bound unknown walk ")
+        << d;
   }
 }
 
+// Sliding the hind feet from a trot (lead 0) to a walk (lead 0.25) crosses trot, then unknown,
+// then walk, each once: the two-beat and four-beat bands never touch, so no rounding can turn
+// a trot into a walk.
 TEST(Gait, TrotToWalkCrossesUnknownOnce) {
   for (double d : {0.6, 0.65, 0.75}) {
-    const FootArray duty = {d, d, d, d};
-    std::string labels;
-    for (int i = 0; i <= 2500; ++i) {
-      const double lead = 0.25 * i / 2500;
-      const std::string label = ToString(Ideal(duty, {0.0, 0.5, 0.5 - lead, 1.0 - lead}));
-      if (labels.empty() || !labels.ends_with(label + " ")) labels += label + " ";
-    }
-    EXPECT_EQ(labels, "trot unknown walk ") << d;
+    EXPECT_EQ(LabelsAlong(d,
+                          [](double l) {
+                            return FootArray{0.0, 0.5, 0.5 - l, 1.0 - l};
+                          }),
+              "trot unknown walk ")
+        << d;
   }
 }
 
