@@ -98,6 +98,7 @@ class ManifestReader {
     if (term) spec.term = static_cast<ObsTerm>(*term);
     const bool commands = term && spec.term == ObsTerm::kCommands;
     const bool constant = term && spec.term == ObsTerm::kConstant;
+    const bool quat = term && spec.term == ObsTerm::kBaseQuat;
     bool sized = true;  // the term's width is known, so the scale can be checked
     if (const auto it = v.find("components"); commands && it != v.end())
       sized = Components(*it, Pointer(p, "components"), spec);
@@ -112,6 +113,18 @@ class ManifestReader {
     if (commands)
       c.Custom("components", false, "an array of " + QuotedList(CommandComponentNames()),
                [](auto&, auto&) {});
+    if (quat) {
+      c.Custom("order", false, "one of " + QuotedList(QuatOrderNames()),
+               [&](const Json& o, const std::string& op) {
+                 if (auto i = r_.OneOf(o, op, QuatOrderNames()))
+                   spec.quat_order = static_cast<QuatOrder>(*i);
+               });
+      c.Custom("sign", false, "one of " + QuotedList(QuatSignNames()),
+               [&](const Json& o, const std::string& op) {
+                 if (auto i = r_.OneOf(o, op, QuatSignNames()))
+                   spec.quat_sign = static_cast<QuatSign>(*i);
+               });
+    }
     if (constant) {
       c.Custom("values", false, "an array of numbers", [](auto&, auto&) {});
       c.Custom("one_hot", false, "an object {\"size\": n, \"index\": i}", [](auto&, auto&) {});
@@ -308,6 +321,12 @@ Json PolicyManifestToJson(const PolicyManifest& m) {
         term["scale"] = t.scale.size() == 1 ? Json(t.scale[0]) : Json(t.scale);
     } else {
       term["scale"] = t.scale.size() == 1 ? Json(t.scale[0]) : Json(t.scale);
+    }
+    if (t.term == ObsTerm::kBaseQuat) {
+      if (t.quat_order != defaults.quat_order)
+        term["order"] = QuatOrderNames()[static_cast<size_t>(t.quat_order)];
+      if (t.quat_sign != defaults.quat_sign)
+        term["sign"] = QuatSignNames()[static_cast<size_t>(t.quat_sign)];
     }
     j["observation"].push_back(term);
   }

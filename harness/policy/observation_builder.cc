@@ -17,6 +17,16 @@ const std::vector<std::string>& CommandComponentNames() {
   return names;
 }
 
+const std::vector<std::string>& QuatOrderNames() {
+  static const std::vector<std::string> names = {"xyzw", "wxyz"};
+  return names;
+}
+
+const std::vector<std::string>& QuatSignNames() {
+  static const std::vector<std::string> names = {"continuous", "w_nonnegative"};
+  return names;
+}
+
 const std::string& ObsTermName(ObsTerm term) {
   return ObsTermNames().at(static_cast<size_t>(term));
 }
@@ -100,9 +110,16 @@ void ObservationBuilder::Build(const sim::RobotState& state, const ObsInputs& in
       case ObsTerm::kProjectedGravity:
         out = state.gravity_R;
         break;
-      case ObsTerm::kBaseQuat:
-        out = state.QuaternionXyzw();
+      case ObsTerm::kBaseQuat: {
+        Eigen::Vector4d xyzw = state.ContinuousQuaternionXyzw();
+        if (terms_[i].quat_sign == QuatSign::kWNonnegative && xyzw[3] < 0) xyzw = -xyzw;
+        if (terms_[i].quat_order == QuatOrder::kWxyz) {
+          out << xyzw[3], xyzw[0], xyzw[1], xyzw[2];
+        } else {
+          out = xyzw;
+        }
         break;
+      }
       case ObsTerm::kCommands:
         for (size_t c = 0; c < terms_[i].components.size(); ++c) {
           switch (terms_[i].components[c]) {

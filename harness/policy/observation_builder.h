@@ -5,8 +5,11 @@
 //   base_lin_vel       3  v_WB_R, base linear velocity in R            (legged_gym scale 2.0)
 //   base_ang_vel       3  w_WB_R, base angular velocity in R           (legged_gym scale 0.25)
 //   projected_gravity  3  gravity_R, unit gravity direction in R       (1.0)
-//   base_quat          4  q_WR as (x, y, z, w), sign as the simulator gives it (the paper's
-//                         solo9 actor reads the quaternion)
+//   base_quat          4  q_WR, by default (x, y, z, w) with the sign the simulator integrates
+//                         (continuous in time, as Isaac Gym's root state): "order" "wxyz"
+//                         gives Isaac Lab's order, "sign" "w_nonnegative" the representative
+//                         with w >= 0 (Isaac Lab's quat_unique; it jumps at 180 degrees of
+//                         yaw). The paper's solo9 actor reads the quaternion
 //   commands           c  the command's components the manifest lists, default (vx, yaw_rate):
 //                         vx forward speed m/s, vy lateral speed m/s (solobench commands none:
 //                         always 0), yaw_rate rad/s. Stock legged_gym observes (vx, vy,
@@ -53,6 +56,12 @@ enum class ObsTerm {
   kConstant,
 };
 
+// How the base_quat term writes the quaternion.
+enum class QuatOrder { kXyzw, kWxyz };
+enum class QuatSign { kContinuous, kWNonnegative };
+const std::vector<std::string>& QuatOrderNames();  // "xyzw", "wxyz"
+const std::vector<std::string>& QuatSignNames();   // "continuous", "w_nonnegative"
+
 // Components of the commands term.
 enum class CommandComponent { kVx, kVy, kYawRate };
 const std::vector<std::string>& CommandComponentNames();  // "vx", "vy", "yaw_rate"
@@ -68,7 +77,9 @@ struct ObsTermSpec {
   std::vector<double> scale{1.0};  // one value for every component, or one per component
   // commands: which components, in order
   std::vector<CommandComponent> components{CommandComponent::kVx, CommandComponent::kYawRate};
-  std::vector<double> values;  // constant: the values, before scaling
+  std::vector<double> values;               // constant: the values, before scaling
+  QuatOrder quat_order = QuatOrder::kXyzw;  // base_quat only
+  QuatSign quat_sign = QuatSign::kContinuous;
 };
 
 // Values the term contributes for a robot with `num_dofs` joints: fixed for the base terms, the

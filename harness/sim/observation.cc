@@ -21,6 +21,9 @@ RobotState Observe(const World& world) {
   const Eigen::Isometry3d X_WR = world.X_WR();
   s.p_WR = X_WR.translation();
   s.q_WR = Eigen::Quaterniond(X_WR.linear()).normalized();
+  // Only the sign is taken from the integrated quaternion, so q_WR's bits (and the rotation
+  // every metric reads) stay those of the rotation matrix.
+  s.q_WR_sign = s.q_WR.coeffs().dot(world.q_WR_integrated().coeffs()) < 0 ? -1.0 : 1.0;
   s.v_WB_W = world.v_WB_W();
   s.w_WB_W = world.w_WB_W();
   const Eigen::Matrix3d R_RW = X_WR.linear().transpose();

@@ -17,9 +17,14 @@ struct RobotState {
   double t_s = 0;                                            // simulated time
   Eigen::Vector3d p_WR = Eigen::Vector3d::Zero();            // root link origin, m
   Eigen::Quaterniond q_WR = Eigen::Quaterniond::Identity();  // root link orientation
-  Eigen::Vector3d v_WB_W = Eigen::Vector3d::Zero();          // base linear velocity, world, m/s
-  Eigen::Vector3d w_WB_W = Eigen::Vector3d::Zero();          // base angular velocity, world, rad/s
-  Eigen::Vector3d v_WB_R = Eigen::Vector3d::Zero();          // same, in the base frame
+  // q_WR's sign as the simulator carries it: +1 or -1 so that q_WR_sign · q_WR is the
+  // quaternion Bullet integrates (World::q_WR_integrated), which is continuous in time. q_WR
+  // itself is rebuilt from the rotation matrix and may flip sign mid-turn (e.g. between yaw
+  // -119.9 and -120.1 degrees); the rotation, and every number computed from it, is the same.
+  double q_WR_sign = 1;
+  Eigen::Vector3d v_WB_W = Eigen::Vector3d::Zero();  // base linear velocity, world, m/s
+  Eigen::Vector3d w_WB_W = Eigen::Vector3d::Zero();  // base angular velocity, world, rad/s
+  Eigen::Vector3d v_WB_R = Eigen::Vector3d::Zero();  // same, in the base frame
   Eigen::Vector3d w_WB_R = Eigen::Vector3d::Zero();
   Eigen::Vector3d gravity_R{0, 0, -1};  // projected gravity (unit vector in R)
   Eigen::VectorXd q, dq, tau;           // joints in joint_order: rad, rad/s, N·m (drive torque)
@@ -32,8 +37,11 @@ struct RobotState {
 
   // Roll, pitch, yaw (ZYX Tait-Bryan angles of R in W), rad.
   Eigen::Vector3d RollPitchYaw() const;
-  // (x, y, z, w), legged_gym's and Isaac Gym's quaternion order.
+  // (x, y, z, w), legged_gym's and Isaac Gym's quaternion order, with q_WR's sign: what the
+  // tg backend reads (its shipped policies were trained on it).
   Eigen::Vector4d QuaternionXyzw() const { return {q_WR.x(), q_WR.y(), q_WR.z(), q_WR.w()}; }
+  // The same with the simulator's continuous sign (q_WR_sign · q_WR).
+  Eigen::Vector4d ContinuousQuaternionXyzw() const { return q_WR_sign * QuaternionXyzw(); }
 };
 
 // Reads the full state from the world (after its last step).

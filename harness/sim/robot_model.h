@@ -57,9 +57,9 @@ struct JointModel {
 
 struct RobotModel {
   robots::RobotSpec spec;
-  std::vector<LinkModel> links;        // parents before children; links[0] is the root
-  std::vector<JointModel> joints;      // robot.json joint_order (observation / action order)
-  std::vector<int> foot_links;         // per spec.feet, indices into links
+  std::vector<LinkModel> links;    // parents before children; links[0] is the root
+  std::vector<JointModel> joints;  // robot.json joint_order (observation / action order)
+  std::vector<int> foot_links;     // per spec.feet, indices into links
   std::map<std::string, std::vector<int>> termination_sets;  // per termination_contact_sets
 
   int num_dofs() const { return static_cast<int>(joints.size()); }

@@ -315,6 +315,14 @@ Eigen::Isometry3d World::X_WR() const {
   return ToEigen(impl_->mb->getBaseWorldTransform()) * impl_->bodies[0].X_LB.inverse();
 }
 
+Eigen::Quaterniond World::q_WR_integrated() const {
+  // m_baseQuat rotates world points into the base body frame: its inverse is q_WB, then the
+  // fixed body-to-root rotation (principal axes to link frame) gives q_WR.
+  const Eigen::Quaterniond q_WB = ToEigen(impl_->mb->getWorldToBaseRot().inverse());
+  const Eigen::Quaterniond q_BR(impl_->bodies[0].X_LB.inverse().linear());
+  return q_WB * q_BR;
+}
+
 Eigen::Vector3d World::p_WBcm_W() const { return ToEigen(impl_->mb->getBasePos()); }
 Eigen::Vector3d World::v_WB_W() const { return ToEigen(impl_->mb->getBaseVel()); }
 Eigen::Vector3d World::w_WB_W() const { return ToEigen(impl_->mb->getBaseOmega()); }

@@ -76,7 +76,12 @@ class World {
   void Step();
 
   // --- state (after the last step) ---
-  Eigen::Isometry3d X_WR() const;                      // root link pose
+  Eigen::Isometry3d X_WR() const;  // root link pose
+  // The root link's orientation from the quaternion Bullet integrates (btMultiBody keeps it
+  // as m_baseQuat, world to base): the same rotation as X_WR() to rounding, but its sign
+  // changes only continuously over a run, where one rebuilt from the rotation matrix jumps
+  // between q and -q (Eigen's conversion picks the largest component's branch).
+  Eigen::Quaterniond q_WR_integrated() const;
   Eigen::Vector3d p_WBcm_W() const;                    // root body COM position
   Eigen::Vector3d v_WB_W() const;                      // base COM linear velocity
   Eigen::Vector3d w_WB_W() const;                      // base angular velocity

@@ -265,5 +265,36 @@ TEST(PolicyManifest, BadComponentsAndConstantsSayWhatIsWrong) {
       << e;
 }
 
+// Isaac Lab's base quaternion is (w, x, y, z), optionally with w >= 0; the default is
+// legged_gym's (x, y, z, w) with the simulator's sign, and only non-defaults are written back.
+TEST(PolicyManifest, QuaternionOrderAndSign) {
+  Json j = Solo8();
+  j["observation"].push_back({{"term", "base_quat"}, {"scale", 1.0}});
+  j["observation"].push_back(
+      {{"term", "base_quat"}, {"scale", 1.0}, {"order", "wxyz"}, {"sign", "w_nonnegative"}});
+  const PolicyManifest m = ParsePolicyManifest(j.dump(), kFile);
+  EXPECT_EQ(m.observation[7].quat_order, QuatOrder::kXyzw);
+  EXPECT_EQ(m.observation[7].quat_sign, QuatSign::kContinuous);
+  EXPECT_EQ(m.observation[8].quat_order, QuatOrder::kWxyz);
+  EXPECT_EQ(m.observation[8].quat_sign, QuatSign::kWNonnegative);
+  EXPECT_EQ(PolicyManifestToJson(m), j);
+
+  const std::string f = kFile.string();
+  j["observation"][8]["order"] = "zyxw";
+  j["observation"][8]["sign"] = true;
+  j["observation"][0]["order"] = "wxyz";  // not a quaternion term
+  const std::string e = ErrorOf(j);
+  EXPECT_NE(e.find(f + ": /observation/8/order: expected one of \"xyzw\", \"wxyz\", got string "
+                       "\"zyxw\""),
+            std::string::npos)
+      << e;
+  EXPECT_NE(e.find(f + ": /observation/8/sign: expected one of \"continuous\", \"w_nonnegative\""),
+            std::string::npos)
+      << e;
+  EXPECT_NE(e.find(f + ": /observation/0/order: expected one of the keys term, scale"),
+            std::string::npos)
+      << e;
+}
+
 }  // namespace
 }  // namespace solobench::policy

@@ -135,6 +135,33 @@ TEST(ObservationBuilder, LeggedGymTermsScalesAndClip) {
   EXPECT_EQ(layout[4].end, 19);
 }
 
+// Base yawed 240° (cos 120° < 0, so one sign has w < 0): the default term follows the simulator's
+// sign, "w_nonnegative" flips to w >= 0, "wxyz" reorders.
+TEST(ObservationBuilder, QuaternionOrderAndSign) {
+  sim::RobotState state;
+  const double half = 4 * M_PI / 3 / 2;                                   // yaw 240°
+  state.q_WR = Eigen::Quaterniond(std::cos(half), 0, 0, std::sin(half));  // w < 0, z > 0
+  state.q_WR_sign = -1;  // the simulator carries (0, 0, −sin, −cos)
+  const Eigen::VectorXd q0 = Eigen::VectorXd::Zero(2);
+  auto build = [&](QuatOrder order, QuatSign sign) {
+    ObsTermSpec spec(ObsTerm::kBaseQuat, {1.0});
+    spec.quat_order = order;
+    spec.quat_sign = sign;
+    const ObservationBuilder b({spec}, q0, 100);
+    std::vector<double> obs(4);
+    b.Build(state, {}, obs.data());
+    return obs;
+  };
+  const double s = std::sin(half), c = std::cos(half);  // s > 0, c < 0
+  ExpectValues(build(QuatOrder::kXyzw, QuatSign::kContinuous), {0, 0, -s, -c});
+  ExpectValues(build(QuatOrder::kWxyz, QuatSign::kContinuous), {-c, 0, 0, -s});
+  ExpectValues(build(QuatOrder::kXyzw, QuatSign::kWNonnegative), {0, 0, -s, -c});
+  state.q_WR_sign = 1;  // the simulator's sign is the matrix's: w < 0 is flipped
+  ExpectValues(build(QuatOrder::kXyzw, QuatSign::kContinuous), {0, 0, s, c});
+  ExpectValues(build(QuatOrder::kXyzw, QuatSign::kWNonnegative), {0, 0, -s, -c});
+  ExpectValues(build(QuatOrder::kWxyz, QuatSign::kWNonnegative), {-c, 0, 0, -s});
+}
+
 TEST(ObservationBuilder, PerComponentScalesAndSizeErrors) {
   const Eigen::VectorXd q0 = Eigen::VectorXd::Zero(2);
   const ObservationBuilder b({{ObsTerm::kDofVel, {1.0, -3.0}}}, q0, 100);
