@@ -55,6 +55,15 @@ std::string ScaleText(const std::vector<double>& scale) {
   return scale.size() == 1 ? out : "[" + out + "]";
 }
 
+// A per-joint value as written: "5", or "HFE 5, KFE 6" (each joint takes its last match).
+std::string PerJointText(const policy::PerJoint& v) {
+  if (v.uniform()) return Fmt("%g", v.value);
+  std::string out;
+  for (const auto& [part, x] : v.patterns)
+    out += (out.empty() ? "" : ", ") + ("'" + part + "' ") + Fmt("%g", x);
+  return out;
+}
+
 // The tg policy in `file` when it is one rather than an ONNX manifest (both are JSON): the
 // file is parsed once and read from that parse.
 std::optional<policy::TgPolicyParams> TgPolicyIn(const fs::path& file) {
@@ -204,14 +213,22 @@ void PrintInfo(const fs::path& file) {
   const std::string clip = "clip(a, ±" + Fmt("%g", p.clip_actions) + ")";
   if (p.action == policy::ActionMeaning::kPositionOffset) {
     std::cout << "\naction: position_offset: q* = q_default + " << Fmt("%g", p.action_scale)
-              << " · " << clip << ", PD kp " << Fmt("%g", p.kp_Nm_per_rad) << " N·m/rad, kd "
-              << Fmt("%g", p.kd_Nm_s_per_rad) << " N·m·s/rad\n";
+              << " · " << clip << ", PD kp " << PerJointText(p.kp_Nm_per_rad) << " N·m/rad, kd "
+              << PerJointText(p.kd_Nm_s_per_rad) << " N·m·s/rad\n";
   } else {
     std::cout << "\naction: torque: tau = " << Fmt("%g", p.action_scale) << " · " << clip
               << " N·m, kp = kd = 0\n";
   }
-  std::cout << "default pose: " << (p.default_pose_rad.empty() ? "robot.json's" : "the manifest's")
-            << "\n";
+  std::cout << "torque limit: "
+            << (p.torque_limit_Nm ? PerJointText(*p.torque_limit_Nm) +
+                                        " N·m (the manifest's; the motors' where lower)"
+                                  : std::string("the robot's motors"))
+            << "; velocity-limit cutoff " << (p.velocity_cutoff ? "on" : "off") << "\n"
+            << "default pose: " << (p.default_pose_rad.empty() ? "robot.json's" : "the manifest's")
+            << "\njoint order (the network's): ";
+  for (int i = 0; i < p.num_dofs(); ++i) std::cout << (i ? ", " : "") << p.joint_order[i];
+  std::cout << "\n\nlayout:\n";
+  for (const auto& line : policy::DescribeLayout(p)) std::cout << "  " << line << "\n";
 }
 
 void PrintEval(const fs::path& file, const fs::path& obs_file) {

@@ -21,6 +21,23 @@ using core::QuotedList;
 using core::Range;
 using Names = std::vector<std::string>;
 
+void ReadNormalizerValues(core::JsonReader& r, const Json& v, const std::string& p,
+                          ObsNormalizer& n) {
+  core::FieldCollector c(r);
+  auto numbers = [&r](std::vector<double>* out, Range range) {
+    return [&r, out, range](const Json& a, const std::string& ap) {
+      if (!r.Is(a, ap, a.is_array() && !a.empty(), "a non-empty array of numbers")) return;
+      r.Array(a, ap, [&](const Json& x, const std::string& xp) {
+        if (auto num = r.Number(x, xp, range)) out->push_back(*num);
+      });
+    };
+  };
+  c.Custom("mean", true, "a non-empty array of numbers", numbers(&n.mean, Range::Any()));
+  c.Custom("std", true, "a non-empty array of numbers > 0", numbers(&n.std, Range::Positive()));
+  c.Required("epsilon", n.epsilon, Range::AtLeast(0));
+  r.Object(v, p, c.fields());
+}
+
 // Reads one manifest, collecting errors in file order.
 class ManifestReader {
  public:
@@ -59,6 +76,17 @@ class ManifestReader {
     c.Required("control_hz", m_.control_hz, Range::Positive());
     custom(
         "pd", "an object", [this](auto& v, auto& p) { Pd(v, p); }, !torque_action_);
+    custom(
+        "torque_limit_Nm", "a number > 0 or an object {joint name part: number > 0}",
+        [this](auto& v, auto& p) { m_.torque_limit_Nm = Joints(v, p, Range::Positive()); }, false);
+    custom(
+        "velocity_cutoff", "boolean",
+        [this](auto& v, auto& p) {
+          if (auto b = r_.Boolean(v, p)) m_.velocity_cutoff = *b;
+        },
+        false);
+    custom(
+        "normalizer", "an object", [this](auto& v, auto& p) { Normalizer(v, p); }, false);
     custom(
         "default_pose_rad", "an object", [this](auto& v, auto& p) { DefaultPose(v, p); }, false);
     r_.Object(root, "", c.fields());
@@ -232,9 +260,67 @@ class ManifestReader {
       return;
     }
     core::FieldCollector c(r_);
-    c.Required("kp_Nm_per_rad", m_.kp_Nm_per_rad, Range::AtLeast(0));
-    c.Required("kd_Nm_s_per_rad", m_.kd_Nm_s_per_rad, Range::AtLeast(0));
+    const std::string expected = "a number >= 0 or an object {joint name part: number >= 0}";
+    c.Custom("kp_Nm_per_rad", true, expected, [this](auto& g, auto& gp) {
+      if (auto j = Joints(g, gp, Range::AtLeast(0))) m_.kp_Nm_per_rad = *j;
+    });
+    c.Custom("kd_Nm_s_per_rad", true, expected, [this](auto& g, auto& gp) {
+      if (auto j = Joints(g, gp, Range::AtLeast(0))) m_.kd_Nm_s_per_rad = *j;
+    });
     r_.Object(v, p, c.fields());
+  }
+
+  // A PerJoint: a number, or {name part: number} whose keys each match a joint and which
+  // gives every joint a value.
+  std::optional<PerJoint> Joints(const Json& v, const std::string& p, Range range) {
+    PerJoint out;
+    if (v.is_number()) {
+      if (auto x = r_.Number(v, p, range)) return PerJoint{*x, {}};
+      return std::nullopt;
+    }
+    if (!r_.Is(v, p, v.is_object() && !v.empty(),
+               "a " + range.Text(false) +
+                   " or a non-empty object {joint name part: " + range.Text(false) + "}"))
+      return std::nullopt;
+    bool ok = true;
+    r_.Map(v, p, [&](const std::string& key, const Json& x, const std::string& kp) {
+      const auto value = r_.Number(x, kp, range);
+      if (!value) {
+        ok = false;
+        return;
+      }
+      if (joints_ && std::none_of(joints_->begin(), joints_->end(), [&](const std::string& j) {
+            return j.find(key) != std::string::npos;
+          })) {
+        r_.Error(kp, "a part of a joint name of joint_order (" + Join(*joints_, ", ") + ")",
+                 Quote(key));
+        ok = false;
+      }
+      out.patterns.emplace_back(key, *value);
+    });
+    for (const auto& joint : joints_.value_or(Names{})) {
+      if (ok && !out.For(joint)) {
+        r_.Error(p, "a key that is part of every joint's name", "none for " + Quote(joint));
+        ok = false;
+      }
+    }
+    if (!ok) return std::nullopt;
+    return out;
+  }
+
+  void Normalizer(const Json& v, const std::string& p) {
+    if (!r_.Is(v, p, v.is_object(),
+               "an object {\"file\": ...} or {\"mean\": [...], \"std\": [...], \"epsilon\": e}"))
+      return;
+    ObsNormalizer n;
+    if (v.contains("file")) {
+      core::FieldCollector c(r_);
+      c.Custom("file", true, "a non-empty string", String(&n.file));
+      r_.Object(v, p, c.fields());
+    } else {
+      ReadNormalizerValues(r_, v, p, n);
+    }
+    m_.normalizer = n;
   }
 
   void DefaultPose(const Json& v, const std::string& p) {
@@ -258,6 +344,15 @@ class ManifestReader {
 
 }  // namespace
 
+std::optional<double> PerJoint::For(const std::string& joint) const {
+  if (patterns.empty()) return value;
+  std::optional<double> out;
+  for (const auto& [part, x] : patterns) {
+    if (joint.find(part) != std::string::npos) out = x;
+  }
+  return out;
+}
+
 const std::vector<std::string>& ActionMeaningNames() {
   static const std::vector<std::string> names = {"position_offset", "torque"};
   return names;
@@ -268,19 +363,30 @@ const std::vector<std::string>& PolicyFileBackendNames() {
   return names;
 }
 
+namespace {
+
+// The document in `text`, with each key given twice reported to `r`; throws for text that is
+// not JSON, naming the file.
+Json ParseReported(const std::string& text, core::JsonReader& r) {
+  std::vector<std::string> duplicates;
+  Json root;
+  try {
+    root = core::ParseJson(text, &duplicates);
+  } catch (const core::JsonTextError& e) {
+    throw std::runtime_error(r.file() + ": expected valid JSON, got " + e.what());
+  }
+  for (const auto& d : duplicates) r.Error(d, "a key given once", "a duplicate");
+  return root;
+}
+
+}  // namespace
+
 PolicyManifest ParsePolicyManifest(const std::string& text, const fs::path& file) {
   PolicyManifest m;
   m.path = file;
   const std::string name = file.string();
-  Json root;
-  std::vector<std::string> duplicates;
-  try {
-    root = core::ParseJson(text, &duplicates);
-  } catch (const core::JsonTextError& e) {
-    throw std::runtime_error(name + ": expected valid JSON, got " + e.what());
-  }
   ManifestReader reader(name, m);
-  for (const auto& d : duplicates) reader.reader().Error(d, "a key given once", "a duplicate");
+  const Json root = ParseReported(text, reader.reader());
   reader.Root(root);
   reader.reader().ThrowIfErrors();
   m.model_path = (file.parent_path() / m.file).lexically_normal();
@@ -335,8 +441,23 @@ Json PolicyManifestToJson(const PolicyManifest& m) {
   j["action_scale"] = m.action_scale;
   j["clip_actions"] = m.clip_actions;
   j["control_hz"] = m.control_hz;
+  auto per_joint = [](const PerJoint& g) {
+    if (g.uniform()) return Json(g.value);
+    Json out = Json::object();
+    for (const auto& [part, x] : g.patterns) out[part] = x;
+    return out;
+  };
   if (m.action == ActionMeaning::kPositionOffset)
-    j["pd"] = {{"kp_Nm_per_rad", m.kp_Nm_per_rad}, {"kd_Nm_s_per_rad", m.kd_Nm_s_per_rad}};
+    j["pd"] = {{"kp_Nm_per_rad", per_joint(m.kp_Nm_per_rad)},
+               {"kd_Nm_s_per_rad", per_joint(m.kd_Nm_s_per_rad)}};
+  if (m.torque_limit_Nm) j["torque_limit_Nm"] = per_joint(*m.torque_limit_Nm);
+  if (!m.velocity_cutoff) j["velocity_cutoff"] = false;
+  if (m.normalizer) {
+    const ObsNormalizer& n = *m.normalizer;
+    j["normalizer"] = n.file.empty()
+                          ? Json{{"mean", n.mean}, {"std", n.std}, {"epsilon", n.epsilon}}
+                          : Json{{"file", n.file}};
+  }
   if (!m.default_pose_rad.empty()) {
     Json pose = Json::object();
     for (const auto& joint : m.joint_order) {
@@ -353,11 +474,115 @@ void CheckManifestAgainstRobot(const PolicyManifest& m, const sim::RobotModel& r
   if (m.robot != robot.spec.name)
     errors.push_back(file + "/robot: expected " + Quote(robot.spec.name) +
                      " (the simulated robot), got " + Quote(m.robot));
-  if (m.joint_order != robot.spec.joint_order)
-    errors.push_back(file + "/joint_order: expected " + robot.spec.name + "'s joint order [" +
-                     Join(robot.spec.joint_order, ", ") + "], got [" + Join(m.joint_order, ", ") +
-                     "]");
+  Names missing, unknown;
+  for (const auto& j : robot.spec.joint_order) {
+    if (!std::count(m.joint_order.begin(), m.joint_order.end(), j)) missing.push_back(j);
+  }
+  for (const auto& j : m.joint_order) {
+    if (!std::count(robot.spec.joint_order.begin(), robot.spec.joint_order.end(), j))
+      unknown.push_back(j);
+  }
+  if (!missing.empty() || !unknown.empty()) {
+    std::string got = "[" + Join(m.joint_order, ", ") + "]";
+    if (!unknown.empty()) got += ", which " + robot.spec.name + " lacks: " + Join(unknown, ", ");
+    if (!missing.empty())
+      got += (unknown.empty() ? ", " : "; ") + std::string("missing ") + Join(missing, ", ");
+    errors.push_back(file + "/joint_order: expected " + robot.spec.name +
+                     "'s joints in any order (its order: [" + Join(robot.spec.joint_order, ", ") +
+                     "]), got " + got);
+  }
   if (!errors.empty()) throw std::runtime_error(Join(errors, "\n"));
+}
+
+std::vector<int> NetworkToRobotJoints(const PolicyManifest& m, const sim::RobotModel& robot) {
+  std::vector<int> map;
+  const auto& order = robot.spec.joint_order;
+  for (const auto& j : m.joint_order)
+    map.push_back(static_cast<int>(std::find(order.begin(), order.end(), j) - order.begin()));
+  return map;
+}
+
+void LoadNormalizer(PolicyManifest& m) {
+  if (!m.normalizer) return;
+  ObsNormalizer& n = *m.normalizer;
+  std::string where = m.path.string();
+  if (!n.file.empty()) {
+    const fs::path file = (m.path.parent_path() / n.file).lexically_normal();
+    where = file.string();
+    std::string error;
+    const std::string text = core::ReadText(where, &error);
+    if (!error.empty())
+      throw std::runtime_error(m.path.string() + ": /normalizer/file: expected a readable file, " +
+                               "got " + where + ": " + error);
+    core::JsonReader r(where);
+    const Json root = ParseReported(text, r);
+    const std::string file_name = n.file;
+    n = ObsNormalizer{};
+    n.file = file_name;
+    ReadNormalizerValues(r, root, "", n);
+    r.ThrowIfErrors();
+  }
+  const size_t width = static_cast<size_t>(m.observation_width());
+  std::vector<std::string> errors;
+  for (const auto& [name, values] : {std::pair{"mean", &n.mean}, std::pair{"std", &n.std}}) {
+    if (values->size() != width)
+      errors.push_back(where + ": /" + name + ": expected " + std::to_string(width) +
+                       " values (the manifest's observation, " + m.path.string() + "), got " +
+                       std::to_string(values->size()));
+  }
+  if (!errors.empty()) throw std::runtime_error(Join(errors, "\n"));
+}
+
+std::vector<std::string> DescribeLayout(const PolicyManifest& m) {
+  std::vector<ObsTerm> terms;
+  const ObsTermSpec* commands = nullptr;
+  const ObsTermSpec* quat = nullptr;
+  bool one_hot = false;
+  for (const auto& t : m.observation) {
+    terms.push_back(t.term);
+    if (t.term == ObsTerm::kCommands) commands = &t;
+    if (t.term == ObsTerm::kBaseQuat) quat = &t;
+    if (t.term == ObsTerm::kConstant)
+      one_hot = std::count(t.values.begin(), t.values.end(), 1.0) == 1 &&
+                std::count(t.values.begin(), t.values.end(), 0.0) + 1 ==
+                    static_cast<long>(t.values.size());
+  }
+  using T = ObsTerm;
+  const std::vector<T> legged_gym = {T::kBaseLinVel, T::kBaseAngVel, T::kProjectedGravity,
+                                     T::kCommands,   T::kDofPos,     T::kDofVel,
+                                     T::kActions};
+  std::vector<T> fork = legged_gym;
+  fork.insert(fork.begin() + 4, T::kConstant);
+  const std::vector<T> paper = {T::kBaseQuat, T::kCommands, T::kDofPos, T::kDofVel,
+                                T::kPreviousTargets};
+  const size_t ncmd = commands ? commands->components.size() : 0;
+  std::vector<std::string> out;
+  const bool wxyz = quat && quat->quat_order == QuatOrder::kWxyz;
+  if (terms == legged_gym && ncmd == 3 && !wxyz) {
+    out.push_back(
+        "stock legged_gym: base velocities, projected gravity, 3 commands (vx, vy, "
+        "yaw rate), joint positions and velocities, previous actions");
+  } else if (terms == fork && ncmd == 1 && one_hot) {
+    out.push_back(
+        "the solo8 fork of legged_gym: legged_gym's terms with one command and a "
+        "skill one-hot");
+  } else if (terms == paper && ncmd == 2) {
+    out.push_back(
+        "the paper's actor: base quaternion, 2 commands, joint positions and "
+        "velocities, previous joint targets");
+  } else if (wxyz || (terms == legged_gym && ncmd == 3)) {
+    out.push_back("Isaac Lab style: (w, x, y, z) base quaternion or its velocity-command terms");
+  } else {
+    out.push_back("custom layout");
+  }
+  if (quat)
+    out.push_back(std::string("base quaternion ") + (wxyz ? "(w, x, y, z)" : "(x, y, z, w)") +
+                  ", " +
+                  (quat->quat_sign == QuatSign::kWNonnegative ? "w >= 0" : "continuous sign"));
+  if (m.normalizer)
+    out.push_back("observation normalizer outside the graph (rsl_rl 2.x): " +
+                  (m.normalizer->file.empty() ? std::string("inline") : m.normalizer->file));
+  return out;
 }
 
 Eigen::VectorXd ManifestDefaultPose(const PolicyManifest& m, const sim::RobotModel& robot) {

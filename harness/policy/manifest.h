@@ -9,7 +9,9 @@
 //     "gait": "trot",                    // free text (the paper: leap, crawl, trot)
 //     "backend": "onnx",                 // one of: onnx
 //     "file": "policy.onnx",             // the network, relative to the manifest's folder
-//     "joint_order": ["FL_HFE", ...],    // training DOF order; must equal the robot's
+//     "joint_order": ["FL_HFE", ...],    // the network's DOF order: the robot's joints, in any
+//                                        // order (Isaac Lab's is breadth-first); observations
+//                                        // and actions are mapped to the robot's order
 //     "observation": [                   // terms in order (observation_builder.h)
 //       {"term": "base_lin_vel", "scale": 2.0},
 //       {"term": "commands", "scale": [2.0, 0.25]},  // commands: one scale per component;
@@ -26,14 +28,24 @@
 //     "clip_actions": 100,               // > 0; actions are clipped before scaling
 //     "control_hz": 50,                  // > 0; rate the policy was trained at
 //     "pd": {"kp_Nm_per_rad": 5, "kd_Nm_s_per_rad": 0.1},  // position_offset only (required
-//                                        // there, not allowed with torque)
+//                                        // there, not allowed with torque); each gain a number
+//                                        // or legged_gym's {"HFE": 5, "KFE": 6} (PerJoint)
+//     "torque_limit_Nm": 2.5,            // optional: the clip the policy was trained with, a
+//                                        // number or PerJoint; never above the robot's motors
+//     "velocity_cutoff": false,          // optional, default true: the motors' velocity-limit
+//                                        // cutoff (actuator.h), which legged_gym does not have
+//     "normalizer": {"file": "normalizer.json"},  // optional: rsl_rl's empirical normalizer
+//                                        // outside the graph, obs' = (obs - mean) / (std + eps);
+//                                        // or inline {"mean": [...], "std": [...], "epsilon": e}
 //     "default_pose_rad": {"FL_HFE": 0.8, ...}  // optional: every joint; else robot.json's
 //   }
 #pragma once
 
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -46,6 +58,27 @@ namespace solobench::policy {
 enum class ActionMeaning { kPositionOffset, kTorque };
 const std::vector<std::string>& ActionMeaningNames();      // "position_offset", "torque"
 const std::vector<std::string>& PolicyFileBackendNames();  // "onnx"
+
+// A value per joint: one number for all, or legged_gym's {name substring: value} map, where
+// each joint takes the value of the last key its name contains, in file order (legged_gym's
+// loop). Reading refuses a joint no key matches (legged_gym would set 0 with a print) and a key
+// that matches no joint (a misspelling).
+struct PerJoint {
+  double value = 0;
+  std::vector<std::pair<std::string, double>> patterns;  // empty: `value` for every joint
+
+  bool uniform() const { return patterns.empty(); }
+  // The joint's value; nullopt when no pattern matches it.
+  std::optional<double> For(const std::string& joint) const;
+};
+
+// rsl_rl's EmpiricalNormalization as it stands after training: obs' = (obs - mean) / (std +
+// epsilon), one mean and std per observation value.
+struct ObsNormalizer {
+  std::vector<double> mean, std;
+  double epsilon = 1e-2;  // rsl_rl's default
+  std::string file;       // as written; empty when given inline
+};
 
 struct PolicyManifest {
   std::filesystem::path path;        // the manifest file itself
@@ -61,8 +94,11 @@ struct PolicyManifest {
   double action_scale = 0.5;
   double clip_actions = 100;
   double control_hz = 50;
-  double kp_Nm_per_rad = 5;  // position_offset only
-  double kd_Nm_s_per_rad = 0.1;
+  PerJoint kp_Nm_per_rad{5, {}};  // position_offset only
+  PerJoint kd_Nm_s_per_rad{0.1, {}};
+  std::optional<PerJoint> torque_limit_Nm;  // none: the robot's motor limits
+  bool velocity_cutoff = true;
+  std::optional<ObsNormalizer> normalizer;
   std::map<std::string, double> default_pose_rad;  // empty: the robot's default pose
 
   int num_dofs() const { return static_cast<int>(joint_order.size()); }
@@ -77,12 +113,29 @@ PolicyManifest ParsePolicyManifest(const std::string& text, const std::filesyste
 // The manifest as JSON, in the file's key order (round-trips through ParsePolicyManifest).
 nlohmann::ordered_json PolicyManifestToJson(const PolicyManifest& manifest);
 
-// Checks the manifest against the simulated robot (robot name, joint order); throws
-// std::runtime_error in the loader's format, one line per mismatch.
+// Reads the normalizer file a manifest names (relative to the manifest's folder) into
+// manifest.normalizer, strictly: {"mean": [...], "std": [...], "epsilon": e}, every std > 0
+// (std + epsilon divides) and both of the observation's width. A manifest with an inline
+// normalizer is only checked. Throws std::runtime_error naming the file and pointer.
+void LoadNormalizer(PolicyManifest& manifest);
+
+// Checks the manifest against the simulated robot: the robot's name, and a joint_order that
+// holds each of the robot's joints once (in any order). Throws std::runtime_error in the
+// loader's format, one line per mismatch, naming both sides.
 void CheckManifestAgainstRobot(const PolicyManifest& manifest, const sim::RobotModel& robot);
 
-// Joint angles the actions are offsets from and dof_pos is measured against, joint order:
-// the manifest's default_pose_rad when given, else the robot's default pose.
+// For each network joint (manifest joint_order), the index of the same joint in the robot's
+// joint order. Call after CheckManifestAgainstRobot.
+std::vector<int> NetworkToRobotJoints(const PolicyManifest& manifest, const sim::RobotModel& robot);
+
+// Joint angles the actions are offsets from and dof_pos is measured against, in the robot's
+// joint order: the manifest's default_pose_rad when given, else the robot's default pose.
 Eigen::VectorXd ManifestDefaultPose(const PolicyManifest& manifest, const sim::RobotModel& robot);
+
+// What the manifest's layout looks like, in words, for `policy info`: "stock legged_gym
+// (base velocities, gravity, 3 commands, joints, actions)", "the solo8 fork of legged_gym (one
+// command and a skill one-hot)", "Isaac Lab (...)", "the paper's solo9 actor", with notes on a
+// remapped joint order and a separate normalizer; "custom" when it matches none.
+std::vector<std::string> DescribeLayout(const PolicyManifest& manifest);
 
 }  // namespace solobench::policy

@@ -1,5 +1,6 @@
 #include "harness/policy/observation_builder.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace solobench::policy {
@@ -66,8 +67,21 @@ int ObservationWidth(const std::vector<ObsTermSpec>& terms, int num_dofs) {
 }
 
 ObservationBuilder::ObservationBuilder(std::vector<ObsTermSpec> terms, Eigen::VectorXd q_default,
-                                       double clip_observations)
-    : terms_(std::move(terms)), q_default_(std::move(q_default)), clip_(clip_observations) {
+                                       double clip_observations, std::vector<int> joint_map)
+    : terms_(std::move(terms)),
+      q_default_(std::move(q_default)),
+      joint_map_(std::move(joint_map)),
+      clip_(clip_observations) {
+  if (!joint_map_.empty()) {
+    std::vector<int> sorted = joint_map_;
+    std::sort(sorted.begin(), sorted.end());
+    bool permutation = static_cast<int>(sorted.size()) == num_dofs();
+    for (size_t i = 0; permutation && i < sorted.size(); ++i)
+      permutation = sorted[i] == static_cast<int>(i);
+    if (!permutation)
+      throw std::invalid_argument("observation: joint_map is not a permutation of " +
+                                  std::to_string(num_dofs()) + " joints");
+  }
   for (const auto& t : terms_) {
     const int w = ObsTermWidth(t, num_dofs());
     if (t.scale.size() == 1) {
@@ -140,11 +154,19 @@ void ObservationBuilder::Build(const sim::RobotState& state, const ObsInputs& in
         break;
       case ObsTerm::kDofPos:
         CheckSize("joint position", state.q.size(), n);
-        out = state.q - q_default_;
+        if (joint_map_.empty()) {
+          out = state.q - q_default_;
+        } else {
+          for (int j = 0; j < n; ++j) out[j] = state.q[joint_map_[j]] - q_default_[j];
+        }
         break;
       case ObsTerm::kDofVel:
         CheckSize("joint velocity", state.dq.size(), n);
-        out = state.dq;
+        if (joint_map_.empty()) {
+          out = state.dq;
+        } else {
+          for (int j = 0; j < n; ++j) out[j] = state.dq[joint_map_[j]];
+        }
         break;
       case ObsTerm::kActions:
         CheckSize("previous action", inputs.previous_action ? inputs.previous_action->size() : 0,

@@ -104,23 +104,28 @@ struct ObsInputs {
 
 class ObservationBuilder {
  public:
-  // Throws std::invalid_argument when a scale has neither 1 nor the term's width values, or
-  // q_default has the wrong size.
+  // q_default: the network's joint order. joint_map[i]: the robot joint (index into the
+  // state's q and dq) of network joint i; empty means the same order. Throws
+  // std::invalid_argument when a scale has neither 1 nor the term's width values, or
+  // q_default or joint_map has the wrong size.
   ObservationBuilder(std::vector<ObsTermSpec> terms, Eigen::VectorXd q_default,
-                     double clip_observations);
+                     double clip_observations, std::vector<int> joint_map = {});
 
   int size() const { return size_; }
   int num_dofs() const { return static_cast<int>(q_default_.size()); }
   std::vector<ObsSlice> Layout() const { return ObservationLayout(terms_, num_dofs()); }
 
-  // Writes size() values to `obs`. No allocation. Throws std::invalid_argument when the state's
-  // joint vectors or the previous action/targets do not have num_dofs() values.
+  // Writes size() values to `obs`. No allocation. dof_pos and dof_vel read the state's joints
+  // through joint_map; the previous action, targets and positions are in the network's order.
+  // Throws std::invalid_argument when the state's joint vectors or the previous
+  // action/targets do not have num_dofs() values.
   void Build(const sim::RobotState& state, const ObsInputs& inputs, double* obs) const;
 
  private:
   std::vector<ObsTermSpec> terms_;
   std::vector<Eigen::VectorXd> scales_;  // per term, expanded to its width
   Eigen::VectorXd q_default_;
+  std::vector<int> joint_map_;  // empty: identity
   double clip_ = 100;
   int size_ = 0;
 };

@@ -3,9 +3,13 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <functional>
+
 namespace solobench::policy {
 namespace {
 
+namespace fs = std::filesystem;
 using Json = nlohmann::ordered_json;
 using solobench::testing::kRobots;
 const std::filesystem::path kFile = "/policies/solo8_trot/policy.json";
@@ -36,13 +40,17 @@ Json Solo8() {
   })");
 }
 
-std::string ErrorOf(const Json& j) {
+std::string ErrorOf(const std::function<void()>& f) {
   try {
-    ParsePolicyManifest(j.dump(), kFile);
+    f();
   } catch (const std::exception& e) {
     return e.what();
   }
   return "no error";
+}
+
+std::string ErrorOf(const Json& j) {
+  return ErrorOf([&] { ParsePolicyManifest(j.dump(), kFile); });
 }
 
 TEST(PolicyManifest, ReadsLeggedGymSolo8AndRoundTrips) {
@@ -54,8 +62,12 @@ TEST(PolicyManifest, ReadsLeggedGymSolo8AndRoundTrips) {
   EXPECT_EQ(m.observation[3].scale, (std::vector<double>{2.0, 0.25}));
   EXPECT_EQ(m.observation[5].scale.size(), 8u);
   EXPECT_EQ(m.action, ActionMeaning::kPositionOffset);
-  EXPECT_EQ(m.kp_Nm_per_rad, 5);
-  EXPECT_EQ(m.kd_Nm_s_per_rad, 0.1);
+  EXPECT_TRUE(m.kp_Nm_per_rad.uniform());
+  EXPECT_EQ(m.kp_Nm_per_rad.value, 5);
+  EXPECT_EQ(m.kd_Nm_s_per_rad.For("FL_KFE"), 0.1);
+  EXPECT_FALSE(m.torque_limit_Nm);
+  EXPECT_TRUE(m.velocity_cutoff);
+  EXPECT_FALSE(m.normalizer);
   EXPECT_TRUE(m.default_pose_rad.empty());
   EXPECT_EQ(PolicyManifestToJson(m), Solo8());
 
@@ -76,8 +88,8 @@ TEST(PolicyManifest, UnknownKey) {
   EXPECT_EQ(ErrorOf(j), kFile.string() +
                             ": /dropout: expected one of the keys robot, gait, backend, file, "
                             "joint_order, observation, clip_observations, action, action_scale, "
-                            "clip_actions, control_hz, pd, default_pose_rad, got unknown key "
-                            "\"dropout\"");
+                            "clip_actions, control_hz, pd, torque_limit_Nm, velocity_cutoff, "
+                            "normalizer, default_pose_rad, got unknown key \"dropout\"");
 }
 
 TEST(PolicyManifest, MissingKeys) {
@@ -183,10 +195,118 @@ TEST(PolicyManifest, RobotAndJointOrderMustMatchTheSimulatedRobot) {
     const std::string f = kFile.string();
     EXPECT_EQ(std::string(e.what()),
               f + ": /robot: expected \"solo9\" (the simulated robot), got \"solo8\"\n" + f +
-                  ": /joint_order: expected solo9's joint order [FL_HFE, FL_KFE, FR_HFE, "
-                  "FR_KFE, waist, HL_HFE, HL_KFE, HR_HFE, HR_KFE], got [FL_HFE, FL_KFE, FR_HFE, "
-                  "FR_KFE, HL_HFE, HL_KFE, HR_HFE, HR_KFE]");
+                  ": /joint_order: expected solo9's joints in any order (its order: [FL_HFE, "
+                  "FL_KFE, FR_HFE, FR_KFE, waist, HL_HFE, HL_KFE, HR_HFE, HR_KFE]), got "
+                  "[FL_HFE, FL_KFE, FR_HFE, FR_KFE, HL_HFE, HL_KFE, HR_HFE, HR_KFE], missing "
+                  "waist");
   }
+}
+
+// Isaac Lab orders joints breadth-first (every HFE, then every KFE): the robot's joints in
+// another order are accepted and mapped; a joint the robot lacks, or one left out, is named.
+TEST(PolicyManifest, JointOrderMayBeAnyPermutationOfTheRobots) {
+  const sim::RobotModel solo8 = sim::LoadRobotModel(kRobots, "solo8");
+  Json j = Solo8();
+  j["joint_order"] = {"FL_HFE", "FR_HFE", "HL_HFE", "HR_HFE",
+                      "FL_KFE", "FR_KFE", "HL_KFE", "HR_KFE"};
+  const PolicyManifest m = ParsePolicyManifest(j.dump(), kFile);
+  CheckManifestAgainstRobot(m, solo8);
+  EXPECT_EQ(NetworkToRobotJoints(m, solo8), (std::vector<int>{0, 2, 4, 6, 1, 3, 5, 7}));
+
+  j["joint_order"][7] = "HR_HAA";
+  const PolicyManifest bad = ParsePolicyManifest(j.dump(), kFile);
+  try {
+    CheckManifestAgainstRobot(bad, solo8);
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()),
+              kFile.string() +
+                  ": /joint_order: expected solo8's joints in any order (its order: [FL_HFE, "
+                  "FL_KFE, FR_HFE, FR_KFE, HL_HFE, HL_KFE, HR_HFE, HR_KFE]), got [FL_HFE, "
+                  "FR_HFE, HL_HFE, HR_HFE, FL_KFE, FR_KFE, HL_KFE, HR_HAA], which solo8 lacks: "
+                  "HR_HAA; missing HR_KFE");
+  }
+}
+
+// legged_gym's gains are {joint name part: value}: each joint takes the last key its name
+// contains, in file order. A key matching no joint and a joint no key matches are refused.
+TEST(PolicyManifest, PerJointGainsTorqueLimitAndCutoff) {
+  Json j = Solo8();
+  j["pd"] = {{"kp_Nm_per_rad", {{"_", 3.0}, {"HFE", 5.0}, {"HL_KFE", 7.0}}},
+             {"kd_Nm_s_per_rad", {{"HFE", 0.1}, {"KFE", 0.2}}}};
+  j["torque_limit_Nm"] = 2.5;
+  j["velocity_cutoff"] = false;
+  const PolicyManifest m = ParsePolicyManifest(j.dump(), kFile);
+  EXPECT_EQ(m.kp_Nm_per_rad.For("FL_HFE"), 5.0);
+  EXPECT_EQ(m.kp_Nm_per_rad.For("FL_KFE"), 3.0);
+  EXPECT_EQ(m.kp_Nm_per_rad.For("HL_KFE"), 7.0);
+  EXPECT_EQ(m.kd_Nm_s_per_rad.For("HR_KFE"), 0.2);
+  EXPECT_EQ(m.torque_limit_Nm->For("HR_KFE"), 2.5);
+  EXPECT_FALSE(m.velocity_cutoff);
+  EXPECT_EQ(PolicyManifestToJson(m), j);
+
+  const std::string f = kFile.string();
+  j["pd"]["kd_Nm_s_per_rad"] = {{"HFE", 0.1}, {"KNEE", 0.2}};
+  j["torque_limit_Nm"] = {{"HFE", 2.5}};
+  j["velocity_cutoff"] = "no";
+  const std::string e = ErrorOf(j);
+  EXPECT_NE(e.find(f + ": /pd/kd_Nm_s_per_rad/KNEE: expected a part of a joint name of "
+                       "joint_order (FL_HFE, FL_KFE, FR_HFE, FR_KFE, HL_HFE, HL_KFE, HR_HFE, "
+                       "HR_KFE), got \"KNEE\""),
+            std::string::npos)
+      << e;
+  EXPECT_NE(e.find(f + ": /torque_limit_Nm: expected a key that is part of every joint's name, "
+                       "got none for \"FL_KFE\""),
+            std::string::npos)
+      << e;
+  EXPECT_NE(e.find(f + ": /velocity_cutoff: expected boolean, got string \"no\""),
+            std::string::npos)
+      << e;
+  j = Solo8();
+  j["torque_limit_Nm"] = 0;
+  EXPECT_NE(ErrorOf(j).find(f + ": /torque_limit_Nm: expected number > 0, got 0"),
+            std::string::npos)
+      << ErrorOf(j);
+}
+
+// rsl_rl 2.x keeps its empirical normalizer outside the exported graph.
+TEST(PolicyManifest, NormalizerInlineOrInAFile) {
+  const fs::path dir = fs::path(::testing::TempDir()) / "solobench_manifest_normalizer";
+  fs::create_directories(dir);
+  Json j = Solo8();
+  const int w = 3 + 3 + 3 + 2 + 8 + 8 + 8;
+  j["normalizer"] = {{"mean", std::vector<double>(w, 0.5)},
+                     {"std", std::vector<double>(w, 2.0)},
+                     {"epsilon", 0.01}};
+  PolicyManifest inline_m = ParsePolicyManifest(j.dump(), dir / "policy.json");
+  LoadNormalizer(inline_m);
+  EXPECT_EQ(inline_m.normalizer->mean.size(), static_cast<size_t>(w));
+  EXPECT_EQ(PolicyManifestToJson(inline_m), j);
+
+  j["normalizer"] = {{"file", "normalizer.json"}};
+  std::ofstream(dir / "normalizer.json") << Json{
+      {"mean", std::vector<double>(w, 0.5)},
+      {"std", std::vector<double>(w - 1, 2.0)},
+      {"epsilon", 0.01}}.dump();
+  PolicyManifest m = ParsePolicyManifest(j.dump(), dir / "policy.json");
+  EXPECT_EQ(PolicyManifestToJson(m), j);
+  const std::string norm = (dir / "normalizer.json").string();
+  EXPECT_EQ(ErrorOf([&] { LoadNormalizer(m); }),
+            norm + ": /std: expected 35 values (the manifest's observation, " +
+                (dir / "policy.json").string() + "), got 34");
+
+  std::ofstream(dir / "normalizer.json") << R"({"mean": [1], "std": [0], "eps": 1})";
+  PolicyManifest m2 = ParsePolicyManifest(j.dump(), dir / "policy.json");
+  const std::string e = ErrorOf([&] { LoadNormalizer(m2); });
+  EXPECT_NE(e.find(norm + ": /std/0: expected number > 0, got 0"), std::string::npos) << e;
+  EXPECT_NE(e.find(norm + ": /eps: expected one of the keys mean, std, epsilon"), std::string::npos)
+      << e;
+  fs::remove(dir / "normalizer.json");
+  PolicyManifest m3 = ParsePolicyManifest(j.dump(), dir / "policy.json");
+  EXPECT_NE(ErrorOf([&] { LoadNormalizer(m3); })
+                .find((dir / "policy.json").string() +
+                      ": /normalizer/file: expected a readable file, got " + norm),
+            std::string::npos);
 }
 
 TEST(PolicyManifest, UnreadableAndUnparsableFiles) {
@@ -296,5 +416,32 @@ TEST(PolicyManifest, QuaternionOrderAndSign) {
       << e;
 }
 
+// `policy info` names the stack a manifest's layout comes from.
+TEST(PolicyManifest, DescribeLayoutNamesTheStack) {
+  Json stock = Solo8();
+  stock["observation"][3] = {
+      {"term", "commands"}, {"components", {"vx", "vy", "yaw_rate"}}, {"scale", {2.0, 2.0, 0.25}}};
+  auto first = [](const Json& j) {
+    return DescribeLayout(ParsePolicyManifest(j.dump(), kFile)).front();
+  };
+  EXPECT_EQ(first(stock).rfind("stock legged_gym", 0), 0u) << first(stock);
+  Json fork = Solo8();
+  fork["observation"][3] = {{"term", "commands"}, {"components", {"vx"}}, {"scale", {2.0}}};
+  fork["observation"].insert(fork["observation"].begin() + 4,
+                             Json{{"term", "constant"}, {"one_hot", {{"size", 6}, {"index", 2}}}});
+  EXPECT_EQ(first(fork).rfind("the solo8 fork", 0), 0u) << first(fork);
+  Json isaac = stock;
+  isaac["observation"].insert(isaac["observation"].begin(),
+                              Json{{"term", "base_quat"}, {"scale", 1.0}, {"order", "wxyz"}});
+  isaac["normalizer"] = {{"file", "normalizer.json"}};
+  const auto lines = DescribeLayout(ParsePolicyManifest(isaac.dump(), kFile));
+  ASSERT_EQ(lines.size(), 3u);
+  EXPECT_EQ(lines[0].rfind("Isaac Lab", 0), 0u) << lines[0];
+  EXPECT_EQ(lines[1], "base quaternion (w, x, y, z), continuous sign");
+  EXPECT_EQ(lines[2], "observation normalizer outside the graph (rsl_rl 2.x): normalizer.json");
+  Json custom = Solo8();
+  custom["observation"].erase(0);
+  EXPECT_EQ(first(custom), "custom layout");
+}
 }  // namespace
 }  // namespace solobench::policy

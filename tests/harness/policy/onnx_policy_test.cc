@@ -130,6 +130,125 @@ TEST(OnnxPolicy, PreviousPositionsLagOneStep) {
   }
 }
 
+// A network whose joints are ordered otherwise (Isaac Lab: breadth-first) sees and drives each
+// joint where the robot has it: with the same weights moved to the new order, every command
+// is the same as the network in the robot's order gives.
+TEST(OnnxPolicy, AJointOrderOtherThanTheRobotsIsMapped) {
+  const sim::RobotModel robot = sim::LoadRobotModel(kRobots, "solo9");
+  // the paper layout: quat 0-3, commands 4-5, dof_pos 6-14, dof_vel 15-23, targets 24-32;
+  // action i = 2 dof_pos[i] - dof_vel[i] + 0.3 targets[i] + 0.1 i vx
+  const std::vector<int> perm = {0, 2, 5, 7, 1, 3, 6, 8, 4};  // HFEs, KFEs, waist
+  auto net = [](const std::vector<int>& order) {
+    std::vector<std::tuple<int, int, double>> w;
+    for (int i = 0; i < 9; ++i) {
+      const int robot_joint = order[i];
+      w.emplace_back(i, 6 + i, 2.0);
+      w.emplace_back(i, 15 + i, -1.0);
+      w.emplace_back(i, 24 + i, 0.3);
+      w.emplace_back(i, 4, 0.1 * robot_joint);
+    }
+    return Linear(33, 9, w);
+  };
+  std::vector<int> same(9);
+  for (int i = 0; i < 9; ++i) same[i] = i;
+  OnnxBuilder plain_net = net(same), mapped_net = net(perm);
+  const fs::path plain = WritePolicy("order_plain", plain_net);
+  const fs::path mapped = WritePolicy("order_mapped", mapped_net, [&](Json& j) {
+    Json order = Json::array();
+    for (int i : perm) order.push_back(robot.joints[i].name);
+    j["joint_order"] = order;
+    j["pd"]["kp_Nm_per_rad"] = {{"HFE", 4.0}, {"KFE", 6.0}, {"waist", 9.0}};
+  });
+  episode::PolicySpec spec;
+  spec.file = plain.string();
+  const OnnxPolicy a(spec, robot);
+  spec.file = mapped.string();
+  const OnnxPolicy b(spec, robot);
+  EXPECT_EQ(b.joint_map(), perm);
+  auto sa = a.NewEpisode(), sb = b.NewEpisode();
+  sim::RobotState observed;
+  observed.q = Eigen::VectorXd::LinSpaced(9, -0.4, 0.4);
+  observed.dq = Eigen::VectorXd::LinSpaced(9, 1.0, -2.0);
+  std::vector<sim::JointCommand> out_a, out_b;
+  for (int step = 0; step < 3; ++step) {
+    a.Act(*sa, observed, {0.6, -0.4}, &out_a);
+    b.Act(*sb, observed, {0.6, -0.4}, &out_b);
+    for (int j = 0; j < 9; ++j) {
+      EXPECT_DOUBLE_EQ(out_b[j].q_target_rad, out_a[j].q_target_rad) << step << " " << j;
+      const std::string& name = robot.joints[j].name;
+      const double kp = name.find("HFE") != std::string::npos   ? 4.0
+                        : name.find("KFE") != std::string::npos ? 6.0
+                                                                : 9.0;
+      EXPECT_EQ(out_b[j].kp_Nm_per_rad, kp) << name;
+    }
+    observed.q *= 0.5;
+  }
+}
+
+// The manifest's torque clip (never above the motors') and the cutoff reach every command.
+TEST(OnnxPolicy, TorqueLimitAndVelocityCutoffGoWithTheCommands) {
+  const sim::RobotModel robot = sim::LoadRobotModel(kRobots, "solo9");
+  OnnxBuilder net = Linear(33, 9, {});
+  const fs::path file = WritePolicy("torque_limit", net, [](Json& j) {
+    j["torque_limit_Nm"] = {{"_", 2.5}, {"waist", 100.0}};
+    j["velocity_cutoff"] = false;
+  });
+  episode::PolicySpec spec;
+  spec.file = file.string();
+  const OnnxPolicy policy(spec, robot);
+  auto state = policy.NewEpisode();
+  sim::RobotState observed;
+  observed.q = observed.dq = Eigen::VectorXd::Zero(9);
+  std::vector<sim::JointCommand> out;
+  policy.Act(*state, observed, {}, &out);
+  for (int j = 0; j < 9; ++j) {
+    const double motors = robot.joints[j].actuator.TorqueLimit();
+    const double want = robot.joints[j].name == "waist" ? motors : 2.5;
+    EXPECT_EQ(out[j].torque_limit_Nm, want) << robot.joints[j].name;
+    EXPECT_EQ(policy.torque_limit_Nm()[j], want);
+    EXPECT_FALSE(out[j].velocity_cutoff);
+  }
+}
+
+// rsl_rl 2.x's normalizer outside the graph: the network reads (obs - mean) / (std + eps).
+TEST(OnnxPolicy, ASeparateNormalizerIsAppliedBeforeTheNetwork) {
+  const sim::RobotModel robot = sim::LoadRobotModel(kRobots, "solo9");
+  std::vector<std::tuple<int, int, double>> w;
+  for (int i = 0; i < 9; ++i) w.emplace_back(i, 15 + i, 1.0);  // action i = normalized dq_i
+  OnnxBuilder net = Linear(33, 9, w);
+  std::vector<double> mean(33), stdev(33);
+  for (int k = 0; k < 33; ++k) {
+    mean[k] = 0.01 * k;
+    stdev[k] = 0.5 + 0.1 * k;
+  }
+  const fs::path file = WritePolicy("normalizer", net, [&](Json& j) {
+    j["normalizer"] = {{"mean", mean}, {"std", stdev}, {"epsilon", 0.01}};
+  });
+  episode::PolicySpec spec;
+  spec.file = file.string();
+  const OnnxPolicy policy(spec, robot);
+  auto state = policy.NewEpisode();
+  sim::RobotState observed;
+  observed.q = Eigen::VectorXd::Zero(9);
+  observed.dq = Eigen::VectorXd::LinSpaced(9, -4.0, 4.0);
+  std::vector<sim::JointCommand> out;
+  policy.Act(*state, observed, {}, &out);
+  const Eigen::VectorXd q0 = ManifestDefaultPose(policy.manifest(), robot);
+  for (int i = 0; i < 9; ++i) {
+    const double obs = 0.05 * observed.dq[i];
+    const double normalized = (obs - mean[15 + i]) / (stdev[15 + i] + 0.01);
+    EXPECT_NEAR(out[i].q_target_rad, q0[i] + 0.5 * normalized, 1e-15) << i;
+  }
+  // a normalizer of the wrong width is a load error naming both sides
+  const fs::path wrong = WritePolicy("normalizer_width", net, [&](Json& j) {
+    j["normalizer"] = {{"mean", std::vector<double>(30, 0.0)}, {"std", stdev}, {"epsilon", 0.01}};
+  });
+  spec.file = wrong.string();
+  EXPECT_EQ(ErrorOf([&] { OnnxPolicy p(spec, robot); }),
+            wrong.string() + ": /mean: expected 33 values (the manifest's observation, " +
+                wrong.string() + "), got 30");
+}
+
 TEST(OnnxPolicy, AManifestDefaultPoseIsTheSpawnPose) {
   OnnxBuilder net = Linear(33, 9, {});
   const sim::RobotModel robot = sim::LoadRobotModel(kRobots, "solo9");
@@ -192,8 +311,8 @@ TEST(OnnxPolicy, SpecGainsOverrideTheManifest) {
   spec.file = (kFixtures / "solo9_actor.onnx").string();
   spec.kp_Nm_per_rad = 7;
   const OnnxPolicy policy(spec, robot);
-  EXPECT_EQ(policy.kp_Nm_per_rad(), 7);
-  EXPECT_EQ(policy.kd_Nm_s_per_rad(), 0.1);
+  EXPECT_EQ(policy.kp_Nm_per_rad(), Eigen::VectorXd::Constant(9, 7));
+  EXPECT_EQ(policy.kd_Nm_s_per_rad(), Eigen::VectorXd::Constant(9, 0.1));
 }
 
 TEST(OnnxPolicy, WidthMismatchesAreLoadErrors) {

@@ -40,6 +40,26 @@ TEST(Actuator, NoTorqueThatDrivesPastTheVelocityLimit) {
   EXPECT_GT(DriveTorque(Leg(), c, 0.0, 79.0), 0.0);
 }
 
+// A policy trained with a lower clip (the solo8 fork's 2.5 N·m) gets it; a higher one cannot
+// exceed the motors.
+TEST(Actuator, ACommandsTorqueLimitBelowTheMotorsClipsThere) {
+  JointCommand c{2.0, 0.0, 20.0, 0.0, 0.0};
+  c.torque_limit_Nm = 2.5;
+  EXPECT_EQ(DriveTorque(Leg(), c, 0.0, 0.0), 2.5);
+  c.q_target_rad = -2.0;
+  EXPECT_EQ(DriveTorque(Leg(), c, 0.0, 0.0), -2.5);
+  c.torque_limit_Nm = 10;
+  EXPECT_EQ(DriveTorque(Leg(), c, 0.0, 0.0), -Leg().TorqueLimit());
+}
+
+// legged_gym has no velocity-limit cutoff: a command may turn it off.
+TEST(Actuator, TheVelocityCutoffCanBeTurnedOff) {
+  JointCommand c{1.0, 0.0, 2.0, 0.0, 0.0};
+  c.velocity_cutoff = false;
+  EXPECT_EQ(DriveTorque(Leg(), c, 0.0, 80.0), 2.0);
+  EXPECT_EQ(DriveTorque(Leg(), c, 0.0, 200.0), 2.0);
+}
+
 TEST(Actuator, DampingOpposesMotion) {
   robots::ActuatorSpec a = Leg();
   a.damping_Nm_s_per_rad = 0.01;
