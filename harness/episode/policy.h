@@ -27,6 +27,9 @@ struct PolicySpec {
   double kp_Nm_per_rad = 0;         // pd_hold / replay: 0 means the robot's standing gains
   double kd_Nm_s_per_rad = 0;
   nlohmann::ordered_json params = nlohmann::ordered_json::object();  // backend extras
+  // Run at the scenario's rates even where the policy's files name others (a study of rate
+  // sensitivity); decides nothing in the episode beyond what the rates already do.
+  bool ignore_trained_rates = false;
 };
 
 // Per-episode mutable state of a policy (history, previous action).
@@ -42,6 +45,10 @@ class Policy {
   // The control rate the policy was made for (Hz), when its files say: a scenario at another
   // rate is refused before any episode, since the policy's dynamics assume its own.
   virtual std::optional<double> control_hz() const { return std::nullopt; }
+  // The physics rate it was trained at (Hz), when its files say (a manifest's physics_dt_s, or
+  // its decimation times control_hz): refused likewise, since the PD loop between two actions
+  // runs that many times.
+  virtual std::optional<double> physics_hz() const { return std::nullopt; }
   // The joint angles (joint order, rad) the policy's observations and actions are relative to,
   // when its files name them instead of robot.json's: episodes spawn in them, so that the first
   // observation and targets are the ones the policy was trained to see.

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <sstream>
 #include <stdexcept>
 
 #include "harness/core/json_reader.h"
@@ -75,6 +76,19 @@ class ManifestReader {
     c.Required("clip_actions", m_.clip_actions, Range::Positive());
     c.Required("control_hz", m_.control_hz, Range::Positive());
     custom(
+        "physics_dt_s", "number > 0",
+        [this](auto& v, auto& p) {
+          if (auto x = r_.Number(v, p, Range::Positive())) m_.physics_dt_s = *x;
+        },
+        false);
+    custom(
+        "decimation", "integer >= 1",
+        [this](auto& v, auto& p) {
+          if (auto x = r_.Integer(v, p, Range::Closed(1, 1000)))
+            m_.decimation = static_cast<int>(*x);
+        },
+        false);
+    custom(
         "pd", "an object", [this](auto& v, auto& p) { Pd(v, p); }, !torque_action_);
     custom(
         "torque_limit_Nm", "a number > 0 or an object {joint name part: number > 0}",
@@ -90,6 +104,16 @@ class ManifestReader {
     custom(
         "default_pose_rad", "an object", [this](auto& v, auto& p) { DefaultPose(v, p); }, false);
     r_.Object(root, "", c.fields());
+    if (m_.physics_dt_s && m_.decimation) {
+      const double hz = 1.0 / (*m_.physics_dt_s * *m_.decimation);
+      if (std::abs(hz - m_.control_hz) > 1e-9 * m_.control_hz) {
+        std::ostringstream got;
+        got.precision(12);
+        got << "control_hz " << m_.control_hz << " with physics_dt_s " << *m_.physics_dt_s
+            << " and decimation " << *m_.decimation << ", which give " << hz << " Hz";
+        r_.Error("/control_hz", "1 / (physics_dt_s · decimation)", got.str());
+      }
+    }
   }
 
  private:
@@ -441,6 +465,8 @@ Json PolicyManifestToJson(const PolicyManifest& m) {
   j["action_scale"] = m.action_scale;
   j["clip_actions"] = m.clip_actions;
   j["control_hz"] = m.control_hz;
+  if (m.physics_dt_s) j["physics_dt_s"] = *m.physics_dt_s;
+  if (m.decimation) j["decimation"] = *m.decimation;
   auto per_joint = [](const PerJoint& g) {
     if (g.uniform()) return Json(g.value);
     Json out = Json::object();

@@ -27,6 +27,9 @@
 //     "action_scale": 0.5,               // > 0 (legged_gym 0.5; Aractingi solo12 0.3)
 //     "clip_actions": 100,               // > 0; actions are clipped before scaling
 //     "control_hz": 50,                  // > 0; rate the policy was trained at
+//     "physics_dt_s": 0.005,             // optional: its simulation step (legged_gym sim.dt)
+//     "decimation": 4,                   // optional: physics steps per action; with both,
+//                                        // control_hz must be 1 / (physics_dt_s · decimation)
 //     "pd": {"kp_Nm_per_rad": 5, "kd_Nm_s_per_rad": 0.1},  // position_offset only (required
 //                                        // there, not allowed with torque); each gain a number
 //                                        // or legged_gym's {"HFE": 5, "KFE": 6} (PerJoint)
@@ -94,6 +97,8 @@ struct PolicyManifest {
   double action_scale = 0.5;
   double clip_actions = 100;
   double control_hz = 50;
+  std::optional<double> physics_dt_s;
+  std::optional<int> decimation;
   PerJoint kp_Nm_per_rad{5, {}};  // position_offset only
   PerJoint kd_Nm_s_per_rad{0.1, {}};
   std::optional<PerJoint> torque_limit_Nm;  // none: the robot's motor limits
@@ -102,6 +107,12 @@ struct PolicyManifest {
   std::map<std::string, double> default_pose_rad;  // empty: the robot's default pose
 
   int num_dofs() const { return static_cast<int>(joint_order.size()); }
+  // The physics rate it was trained at: 1 / physics_dt_s, else control_hz · decimation.
+  std::optional<double> physics_hz() const {
+    if (physics_dt_s) return 1.0 / *physics_dt_s;
+    if (decimation) return control_hz * *decimation;
+    return std::nullopt;
+  }
   int observation_width() const { return ObservationWidth(observation, num_dofs()); }
 };
 

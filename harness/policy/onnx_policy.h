@@ -62,6 +62,7 @@ class OnnxPolicy : public episode::Policy {
     return q_default_;
   }
   std::optional<double> control_hz() const override { return files_.manifest.control_hz; }
+  std::optional<double> physics_hz() const override { return files_.manifest.physics_hz(); }
   // Per robot joint (robot order): the gains and torque clip the policy drives with.
   const Eigen::VectorXd& kp_Nm_per_rad() const { return kp_; }
   const Eigen::VectorXd& kd_Nm_s_per_rad() const { return kd_; }

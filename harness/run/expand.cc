@@ -19,7 +19,10 @@ std::string PolicyIdentity(episode::PolicySpec policy) {
       policy.file = "content:" + core::HashHex(bytes.str());
     }
   }
-  return scenario::ToJson(policy).dump();
+  nlohmann::ordered_json text = scenario::ToJson(policy);
+  // runs at the scenario's rates either way: the rates themselves are in the scenario hash
+  text.erase("ignore_trained_rates");
+  return text.dump();
 }
 
 std::string ScenarioHash(const scenario::ScenarioSpec& spec) {
@@ -41,6 +44,8 @@ std::string ScenarioHash(const scenario::ScenarioSpec& spec) {
   // leaving them out keeps stored results findable.
   for (const char* key : {"summary_metrics", "paper_table", "table_note"})
     text["outputs"].erase(key);
+  // and the rate override (added later; the rates themselves are in the hash)
+  text["policy"].erase("ignore_trained_rates");
   // likewise the heading command's settings, which only a heading command reads
   if (text["commands"].value("kind", "") != "heading") text["commands"].erase("heading");
   return core::HashHex(text.dump());

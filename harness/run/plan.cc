@@ -1,6 +1,7 @@
 #include "harness/run/plan.h"
 
 #include <algorithm>
+#include <cmath>
 #include <set>
 #include <sstream>
 
@@ -104,7 +105,8 @@ class ScenarioPlanner {
         return;
       }
     }
-    CheckRate(*loaded, c.spec.control_hz, at);  // each scenario's rate, a shared policy too
+    // each scenario's rates, a shared policy's too
+    if (!policy.ignore_trained_rates) CheckRates(*loaded, c.spec, at);
   }
 
   // Every job is held in memory (its spec included, about a kilobyte): a file asking for
@@ -142,14 +144,24 @@ class ScenarioPlanner {
          "\"" + name + "\"");
   }
 
-  // A policy made for another control rate would run, at the wrong rate, without a word.
-  void CheckRate(const episode::Policy& policy, int scenario_hz, const std::string& at) {
-    const std::optional<double> hz = policy.control_hz();
-    if (!hz || *hz == scenario_hz) return;
-    std::ostringstream rates;
-    rates << "the scenario's control_hz " << scenario_hz << ", a policy made for " << *hz
-          << " Hz (its manifest's control_hz)";
-    Line(at, "a policy made for the scenario's control rate", rates.str());
+  // A policy made for other rates would run, at the wrong ones, without a word.
+  void CheckRates(const episode::Policy& policy, const scenario::ScenarioSpec& spec,
+                  const std::string& at) {
+    const std::string override_hint = " (or set ignore_trained_rates to run at the scenario's)";
+    if (const std::optional<double> hz = policy.control_hz(); hz && *hz != spec.control_hz) {
+      std::ostringstream rates;
+      rates << "the scenario's control_hz " << spec.control_hz << ", a policy made for " << *hz
+            << " Hz (its manifest's control_hz)" << override_hint;
+      Line(at, "a policy made for the scenario's control rate", rates.str());
+    }
+    if (const std::optional<double> hz = policy.physics_hz();
+        hz && std::abs(*hz - spec.physics_hz) > 1e-9 * spec.physics_hz) {
+      std::ostringstream rates;
+      rates.precision(12);
+      rates << "the scenario's physics_hz " << spec.physics_hz << ", a policy trained at " << *hz
+            << " Hz (its manifest's physics_dt_s or decimation)" << override_hint;
+      Line(at, "a policy trained at the scenario's physics rate", rates.str());
+    }
   }
 
   const std::string file_;

@@ -22,6 +22,7 @@ void Visit(episode::PolicySpec& s, V& v) {
   v("kp_Nm_per_rad", s.kp_Nm_per_rad);
   v("kd_Nm_s_per_rad", s.kd_Nm_s_per_rad);
   v("params", s.params);
+  v("ignore_trained_rates", s.ignore_trained_rates);
 }
 
 // Flat in the file: {"robot": ..., "gait": ..., "backend": ..., ...}.

@@ -85,11 +85,13 @@ TEST(PolicyManifest, ReadsLeggedGymSolo8AndRoundTrips) {
 TEST(PolicyManifest, UnknownKey) {
   Json j = Solo8();
   j["dropout"] = 0.1;
-  EXPECT_EQ(ErrorOf(j), kFile.string() +
-                            ": /dropout: expected one of the keys robot, gait, backend, file, "
-                            "joint_order, observation, clip_observations, action, action_scale, "
-                            "clip_actions, control_hz, pd, torque_limit_Nm, velocity_cutoff, "
-                            "normalizer, default_pose_rad, got unknown key \"dropout\"");
+  EXPECT_EQ(ErrorOf(j),
+            kFile.string() +
+                ": /dropout: expected one of the keys robot, gait, backend, file, "
+                "joint_order, observation, clip_observations, action, action_scale, "
+                "clip_actions, control_hz, physics_dt_s, decimation, pd, torque_limit_Nm, "
+                "velocity_cutoff, "
+                "normalizer, default_pose_rad, got unknown key \"dropout\"");
 }
 
 TEST(PolicyManifest, MissingKeys) {
@@ -442,6 +444,34 @@ TEST(PolicyManifest, DescribeLayoutNamesTheStack) {
   Json custom = Solo8();
   custom["observation"].erase(0);
   EXPECT_EQ(first(custom), "custom layout");
+}
+
+// legged_gym's rates: sim.dt and decimation, which must agree with control_hz when both are given.
+TEST(PolicyManifest, TrainedPhysicsRate) {
+  const Json base = Solo8();
+  Json j = Json::object();
+  for (auto it = base.begin(); it != base.end(); ++it) {
+    j[it.key()] = it.value();
+    if (it.key() == "control_hz") {
+      j["physics_dt_s"] = 0.005;  // written back where the reader lists them
+      j["decimation"] = 4;
+    }
+  }
+  const PolicyManifest m = ParsePolicyManifest(j.dump(), kFile);
+  EXPECT_DOUBLE_EQ(*m.physics_hz(), 200);
+  EXPECT_EQ(PolicyManifestToJson(m), j);
+  j.erase("physics_dt_s");
+  EXPECT_DOUBLE_EQ(*ParsePolicyManifest(j.dump(), kFile).physics_hz(), 200);
+  j.erase("decimation");
+  EXPECT_FALSE(ParsePolicyManifest(j.dump(), kFile).physics_hz());
+  j["physics_dt_s"] = 0.005;
+  j["decimation"] = 10;
+  EXPECT_EQ(ErrorOf(j), kFile.string() +
+                            ": /control_hz: expected 1 / (physics_dt_s · decimation), got "
+                            "control_hz 50 with physics_dt_s 0.005 and decimation 10, which "
+                            "give 20 Hz");
+  j["decimation"] = 2.5;
+  EXPECT_NE(ErrorOf(j).find(": /decimation: expected integer"), std::string::npos) << ErrorOf(j);
 }
 }  // namespace
 }  // namespace solobench::policy

@@ -120,7 +120,36 @@ TEST_F(PlanTest, APolicyMadeForAnotherControlRateIsRefusedNamingBothRates) {
   EXPECT_EQ(plan_.problems[0], at100 +
                                    ": /policy: expected a policy made for the scenario's control "
                                    "rate, got the scenario's control_hz 100, a policy made for 50 "
-                                   "Hz (its manifest's control_hz)");
+                                   "Hz (its manifest's control_hz) (or set ignore_trained_rates "
+                                   "to run at the scenario's)");
+}
+
+// legged_gym trains at 200 Hz physics (sim.dt 0.005, decimation 4): a manifest that says so is
+// refused at the scenario's 1000 Hz, accepted at 200 Hz, and run anyway when asked.
+TEST_F(PlanTest, APolicyTrainedAtAnotherPhysicsRateIsRefusedUnlessAsked) {
+  const fs::path fixtures = fs::path(SOLOBENCH_SOURCE_DIR) / "tests/harness/policy/fixtures";
+  std::ifstream in(fixtures / "policy.json");
+  std::stringstream manifest;
+  manifest << in.rdbuf();
+  std::string m = manifest.str();
+  m.insert(m.rfind('}'), R"(, "physics_dt_s": 0.005, "decimation": 4)");
+  m.replace(m.find("solo9_actor.onnx"), 16, (fixtures / "solo9_actor.onnx").string());
+  const std::string policy = Write("rates.json", m);
+  std::string text = PolicyScenario("onnx", policy);
+  const std::string at1000 = Write("at1000.json", text);
+  std::string at200_text = text;
+  at200_text.insert(at200_text.size() - 1, R"(, "physics_hz": 200)");
+  const std::string at200 = Write("at200.json", at200_text);
+  EXPECT_EQ(Validate({at1000, at200}), 2);
+  ASSERT_EQ(plan_.problems.size(), 1u) << out_;
+  EXPECT_EQ(plan_.problems[0], at1000 +
+                                   ": /policy: expected a policy trained at the scenario's "
+                                   "physics rate, got the scenario's physics_hz 1000, a policy "
+                                   "trained at 200 Hz (its manifest's physics_dt_s or decimation) "
+                                   "(or set ignore_trained_rates to run at the scenario's)");
+  std::string ignored = text;
+  ignored.replace(ignored.find("\"backend\""), 0, R"("ignore_trained_rates": true, )");
+  EXPECT_EQ(Validate({Write("ignored.json", ignored)}), 0) << out_;
 }
 
 TEST_F(PlanTest, ModelsAndPoliciesAreLoadedOncePerRobotAndPolicy) {

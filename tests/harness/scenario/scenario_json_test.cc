@@ -28,10 +28,11 @@ TEST(ScenarioJsonTest, RobotEntryRoundTrips) {
 TEST(ScenarioJsonTest, PolicyRoundTrips) {
   ExpectRoundTrip<episode::PolicySpec>(
       R"({"backend": "onnx", "file": "p.onnx", "kp_Nm_per_rad": 3.0, "kd_Nm_s_per_rad": 0.2,
-          "params": {"obs_clip": 100}})");
+          "params": {"obs_clip": 100}, "ignore_trained_rates": true})");
   ExpectRoundTrip<PolicyOverride>(
       R"({"robot": "solo9", "gait": "leap", "backend": "replay", "file": "r.json",
-          "kp_Nm_per_rad": 1.0, "kd_Nm_s_per_rad": 0.1, "params": {}})");
+          "kp_Nm_per_rad": 1.0, "kd_Nm_s_per_rad": 0.1, "params": {},
+          "ignore_trained_rates": false})");
 }
 
 TEST(ScenarioJsonTest, TerrainRoundTrips) {
@@ -117,7 +118,7 @@ ScenarioSpec Sample() {
   s.description = "every field set";
   s.robots = {{"solo9", {"fixed", "free"}}};
   s.gaits = {"trot", "leap"};
-  s.policy = {"onnx", "p.onnx", 3.0, 0.2, Json{{"obs_clip", 100}}};
+  s.policy = {"onnx", "p.onnx", 3.0, 0.2, Json{{"obs_clip", 100}}, true};
   s.policies = {{"solo9", "leap", {"replay", "r.json", 1.0, 0.1, Json{{"k", 1}}}}};
   s.terrain = FromJson<sim::TerrainSpec>(sections["terrain"]);
   s.commands.kind = episode::CommandKind::kWaypoints;

@@ -48,7 +48,7 @@ const std::set<std::string> kNoDefault = {
     "/sweep/random/params/0/uniform", "/sweep/random/params/0/choice",  // one of the two
     // policies entries inherit these from policy
     "/policies/0/backend", "/policies/0/file", "/policies/0/kp_Nm_per_rad",
-    "/policies/0/kd_Nm_s_per_rad", "/policies/0/params"};
+    "/policies/0/kd_Nm_s_per_rad", "/policies/0/params", "/policies/0/ignore_trained_rates"};
 
 // The default struct of each array's items and of sections a default scenario leaves out.
 std::map<std::string, Json> DefaultItems() {
