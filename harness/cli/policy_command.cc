@@ -178,7 +178,10 @@ void PrintInfo(const fs::path& file) {
   std::cout << "model: " << m.file().string() << " (opset " << m.opset()
             << (m.producer().empty() ? "" : ", producer " + m.producer()) << ")\n"
             << "input: " << m.input_name() << " [1, " << m.input_width() << "]\n"
-            << "output: " << m.output_name() << " " << ShapeText(m.output_shape()) << "\n\n";
+            << "output: " << m.output_name() << " " << ShapeText(m.output_shape()) << "\n";
+  for (const auto& [in, out] : m.state())
+    std::cout << "recurrent state: " << in << " -> " << out << " (zeros at an episode's start)\n";
+  std::cout << "\n";
   TextTable layers({"#", "node", "op", "output shape", "detail"});
   layers.SetAlign(1, TextTable::Align::kLeft);
   layers.SetAlign(2, TextTable::Align::kLeft);

@@ -100,6 +100,9 @@ class ManifestReader {
         },
         false);
     custom(
+        "recurrent", "a non-empty array of {\"input\": name, \"output\": name}",
+        [this](auto& v, auto& p) { Recurrent(v, p); }, false);
+    custom(
         "normalizer", "an object", [this](auto& v, auto& p) { Normalizer(v, p); }, false);
     custom(
         "default_pose_rad", "an object", [this](auto& v, auto& p) { DefaultPose(v, p); }, false);
@@ -332,6 +335,26 @@ class ManifestReader {
     return out;
   }
 
+  void Recurrent(const Json& v, const std::string& p) {
+    if (!r_.Is(v, p, v.is_array() && !v.empty(),
+               "a non-empty array of {\"input\": name, \"output\": name}"))
+      return;
+    Names seen;
+    r_.Array(v, p, [&](const Json& e, const std::string& ep) {
+      std::pair<std::string, std::string> pair;
+      core::FieldCollector c(r_);
+      c.Custom("input", true, "a non-empty string", String(&pair.first));
+      c.Custom("output", true, "a non-empty string", String(&pair.second));
+      if (!r_.Object(e, ep, c.fields()) || pair.first.empty() || pair.second.empty()) return;
+      for (const std::string* name : {&pair.first, &pair.second}) {
+        if (std::count(seen.begin(), seen.end(), *name))
+          r_.Error(ep, "tensor names not listed before", "duplicate " + Quote(*name));
+        seen.push_back(*name);
+      }
+      m_.recurrent.push_back(pair);
+    });
+  }
+
   void Normalizer(const Json& v, const std::string& p) {
     if (!r_.Is(v, p, v.is_object(),
                "an object {\"file\": ...} or {\"mean\": [...], \"std\": [...], \"epsilon\": e}"))
@@ -478,6 +501,11 @@ Json PolicyManifestToJson(const PolicyManifest& m) {
                {"kd_Nm_s_per_rad", per_joint(m.kd_Nm_s_per_rad)}};
   if (m.torque_limit_Nm) j["torque_limit_Nm"] = per_joint(*m.torque_limit_Nm);
   if (!m.velocity_cutoff) j["velocity_cutoff"] = false;
+  if (!m.recurrent.empty()) {
+    j["recurrent"] = Json::array();
+    for (const auto& [in, out] : m.recurrent)
+      j["recurrent"].push_back({{"input", in}, {"output", out}});
+  }
   if (m.normalizer) {
     const ObsNormalizer& n = *m.normalizer;
     j["normalizer"] = n.file.empty()
@@ -605,6 +633,11 @@ std::vector<std::string> DescribeLayout(const PolicyManifest& m) {
     out.push_back(std::string("base quaternion ") + (wxyz ? "(w, x, y, z)" : "(x, y, z, w)") +
                   ", " +
                   (quat->quat_sign == QuatSign::kWNonnegative ? "w >= 0" : "continuous sign"));
+  if (!m.recurrent.empty()) {
+    std::string names;
+    for (const auto& [in, o] : m.recurrent) names += (names.empty() ? "" : ", ") + in + " -> " + o;
+    out.push_back("recurrent actor (rsl_rl's LSTM / GRU export): state " + names);
+  }
   if (m.normalizer)
     out.push_back("observation normalizer outside the graph (rsl_rl 2.x): " +
                   (m.normalizer->file.empty() ? std::string("inline") : m.normalizer->file));

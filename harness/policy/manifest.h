@@ -37,6 +37,9 @@
 //                                        // number or PerJoint; never above the robot's motors
 //     "velocity_cutoff": false,          // optional, default true: the motors' velocity-limit
 //                                        // cutoff (actuator.h), which legged_gym does not have
+//     "recurrent": [{"input": "h_in", "output": "h_out"}, {"input": "c_in", "output": "c_out"}],
+//                                        // optional: a recurrent actor's carried state, as
+//                                        // rsl_rl exports it (zeros at an episode's start)
 //     "normalizer": {"file": "normalizer.json"},  // optional: rsl_rl's empirical normalizer
 //                                        // outside the graph, obs' = (obs - mean) / (std + eps);
 //                                        // or inline {"mean": [...], "std": [...], "epsilon": e}
@@ -104,7 +107,8 @@ struct PolicyManifest {
   std::optional<PerJoint> torque_limit_Nm;  // none: the robot's motor limits
   bool velocity_cutoff = true;
   std::optional<ObsNormalizer> normalizer;
-  std::map<std::string, double> default_pose_rad;  // empty: the robot's default pose
+  std::vector<std::pair<std::string, std::string>> recurrent;  // (graph input, graph output)
+  std::map<std::string, double> default_pose_rad;              // empty: the robot's default pose
 
   int num_dofs() const { return static_cast<int>(joint_order.size()); }
   // The physics rate it was trained at: 1 / physics_dt_s, else control_hz · decimation.

@@ -2,6 +2,7 @@
 // buffers, so that a step reads and writes in place.
 #include <Eigen/Core>
 #include <algorithm>
+#include <cmath>
 #include <functional>
 #include <vector>
 
@@ -60,6 +61,10 @@ void Binary(const Step& s, const double* pa, const double* pb, double* out) {
       return Broadcasting(s, pa, pb, out, std::multiplies<double>());
     case BinaryOp::kDiv:
       return Broadcasting(s, pa, pb, out, std::divides<double>());
+    case BinaryOp::kMax:
+      return Broadcasting(s, pa, pb, out, [](double a, double b) { return std::max(a, b); });
+    case BinaryOp::kMin:
+      return Broadcasting(s, pa, pb, out, [](double a, double b) { return std::min(a, b); });
   }
 }
 
@@ -85,7 +90,81 @@ void Unary(const Step& s, const double* px, double* out) {
     case UnaryOp::kClip:
       y = x.max(s.lo).min(s.hi);
       return;
+    case UnaryOp::kSoftplus:
+      // log(1 + e^x) without overflow: max(x, 0) + log1p(e^-|x|)
+      y = x.max(0.0) + (-x.abs()).exp().log1p();
+      return;
+    case UnaryOp::kExp:
+      y = x.exp();
+      return;
+    case UnaryOp::kLog:
+      y = x.log();
+      return;
+    case UnaryOp::kNeg:
+      y = -x;
+      return;
+    case UnaryOp::kAbs:
+      y = x.abs();
+      return;
+    case UnaryOp::kSqrt:
+      y = x.sqrt();
+      return;
   }
+}
+
+double Sigmoid(double x) { return 1.0 / (1.0 + std::exp(-x)); }
+
+// One direction of an ONNX LSTM or GRU over the sequence, batch 1, default activations (the
+// planner refuses others). W is [1, G·h, k], R [1, G·h, h], B [1, 2·G·h] (Wb then Rb), row-major.
+void Recurrent(const Step& s, const std::function<const double*(int)>& in, double* out) {
+  const int64_t h = s.hidden, k = s.k, seq = s.m;
+  const bool lstm = s.kind == Kind::kLstm;
+  const int64_t gates = lstm ? 4 : 3;
+  Eigen::Map<const RowMat> W(in(1), gates * h, k), R(in(2), gates * h, h);
+  Eigen::VectorXd wb = Eigen::VectorXd::Zero(gates * h), rb = Eigen::VectorXd::Zero(gates * h);
+  if (s.rnn_bias >= 0) {
+    wb = Eigen::Map<const Eigen::VectorXd>(in(s.rnn_bias), gates * h);
+    rb = Eigen::Map<const Eigen::VectorXd>(in(s.rnn_bias) + gates * h, gates * h);
+  }
+  Eigen::VectorXd H = Eigen::VectorXd::Zero(h), C = Eigen::VectorXd::Zero(h);
+  if (s.rnn_h0 >= 0) H = Eigen::Map<const Eigen::VectorXd>(in(s.rnn_h0), h);
+  if (s.rnn_c0 >= 0) C = Eigen::Map<const Eigen::VectorXd>(in(s.rnn_c0), h);
+  for (int64_t t = 0; t < seq; ++t) {
+    Eigen::Map<const Eigen::VectorXd> x(in(0) + t * k, k);
+    const Eigen::VectorXd xw = W * x + wb;
+    if (lstm) {
+      const Eigen::VectorXd g = xw + R * H + rb;  // i, o, f, c
+      Eigen::VectorXd next_c(h);
+      for (int64_t j = 0; j < h; ++j) {
+        const double i = Sigmoid(g[j]), o = Sigmoid(g[h + j]), f = Sigmoid(g[2 * h + j]);
+        next_c[j] = f * C[j] + i * std::tanh(g[3 * h + j]);
+        H[j] = o * std::tanh(next_c[j]);
+      }
+      C = next_c;
+    } else {
+      const Eigen::VectorXd hr = R * H;  // z, r, h rows times H_{t-1}
+      Eigen::VectorXd z(h), r(h);
+      for (int64_t j = 0; j < h; ++j) {
+        z[j] = Sigmoid(xw[j] + hr[j] + rb[j]);
+        r[j] = Sigmoid(xw[h + j] + hr[h + j] + rb[h + j]);
+      }
+      Eigen::VectorXd cand(h);
+      if (s.linear_before_reset) {  // r ⊙ (H Rhᵀ + Rbh), what torch exports
+        cand = (xw.segment(2 * h, h).array() +
+                r.array() * (hr.segment(2 * h, h) + rb.segment(2 * h, h)).array())
+                   .tanh();
+      } else {  // (r ⊙ H) Rhᵀ + Rbh: the spec's default
+        cand = (xw.segment(2 * h, h) + R.middleRows(2 * h, h) * r.cwiseProduct(H) +
+                rb.segment(2 * h, h))
+                   .array()
+                   .tanh();
+      }
+      H = (1.0 - z.array()) * cand.array() + z.array() * H.array();
+    }
+    std::copy_n(H.data(), h, out + t * h);
+  }
+  std::copy_n(H.data(), h, out + seq * h);
+  if (lstm) std::copy_n(C.data(), h, out + seq * h + h);
 }
 
 }  // namespace
@@ -104,6 +183,12 @@ void Exec(const Step& s, const std::vector<Eigen::VectorXd>& slots,
       return Binary(s, in(0), in(1), out);
     case Kind::kUnary:
       return Unary(s, in(0), out);
+    case Kind::kGather:
+      for (int i = 0; i < s.size; ++i) out[i] = in(0)[s.index_a[i]];
+      return;
+    case Kind::kLstm:
+    case Kind::kGru:
+      return Recurrent(s, in, out);
     case Kind::kConcat: {
       double* y = out;
       for (int64_t o = 0; o < s.outer; ++o) {

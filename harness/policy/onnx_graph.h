@@ -26,9 +26,22 @@ struct Operand {
   int constant = -1;
 };
 
-enum class Kind { kMatMul, kBinary, kUnary, kConcat };
-enum class BinaryOp { kAdd, kSub, kMul, kDiv };
-enum class UnaryOp { kRelu, kElu, kLeakyRelu, kTanh, kSigmoid, kClip };
+enum class Kind { kMatMul, kBinary, kUnary, kConcat, kGather, kLstm, kGru };
+enum class BinaryOp { kAdd, kSub, kMul, kDiv, kMax, kMin };
+enum class UnaryOp {
+  kRelu,
+  kElu,
+  kLeakyRelu,
+  kTanh,
+  kSigmoid,
+  kClip,
+  kSoftplus,
+  kExp,
+  kLog,
+  kNeg,
+  kAbs,
+  kSqrt
+};
 // How the operands of a binary op line up with its output.
 enum class Broadcast { kSame, kAScalar, kBScalar, kIndexed };
 
@@ -54,6 +67,13 @@ struct OnnxModel::Step {
   // concat: per output block, per input, `chunk[i]` elements
   int64_t outer = 1;
   std::vector<int64_t> chunk;
+  // gather (Slice, Gather, Split, Transpose): out[i] = in[0][index_a[i]]
+  // lstm / gru, one direction, batch 1: in = X [seq, 1, k], W, R, then the optional B, initial
+  // h and initial c at the positions below (-1: absent, zeros); out = [Y (seq · hidden), Y_h
+  // (hidden), Y_c (hidden, lstm only)]. Gate order as the ONNX spec: lstm i, o, f, c; gru z, r, h.
+  int64_t hidden = 0;
+  int rnn_bias = -1, rnn_h0 = -1, rnn_c0 = -1;
+  bool linear_before_reset = false;  // gru
 };
 
 namespace onnx_graph {

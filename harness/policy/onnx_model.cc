@@ -21,8 +21,9 @@ namespace solobench::policy {
 OnnxModel::OnnxModel() = default;
 OnnxModel::~OnnxModel() = default;
 
-std::shared_ptr<const OnnxModel> OnnxModel::Load(const std::filesystem::path& file,
-                                                 int input_width) {
+std::shared_ptr<const OnnxModel> OnnxModel::Load(
+    const std::filesystem::path& file, int input_width,
+    const std::vector<std::pair<std::string, std::string>>& state) {
   // exported actor networks are kilobytes to a few megabytes; 256 MB bounds a hostile file
   constexpr std::uintmax_t kMaxModelBytes = 256u << 20;
   std::string error;
@@ -39,7 +40,7 @@ std::shared_ptr<const OnnxModel> OnnxModel::Load(const std::filesystem::path& fi
                              "an .onnx file)");
   auto model = std::make_shared<OnnxModel>();
   model->file_ = file;
-  OnnxPlanner(*model, file.string()).Plan(proto, input_width);
+  OnnxPlanner(*model, file.string()).Plan(proto, input_width, state);
   // run once on zeros so that a bad plan fails here, not in the first episode
   Workspace ws = model->NewWorkspace();
   Eigen::VectorXd zeros = Eigen::VectorXd::Zero(model->input_width_), out;
@@ -60,6 +61,12 @@ void OnnxModel::Evaluate(Workspace& ws, const double* obs, double* actions) cons
   const double* out =
       output_slot_ >= 0 ? ws.slots[output_slot_].data() : constants_[output_constant_].data();
   std::copy_n(out, output_width_, actions);
+  // after every step: the state outputs were computed from the previous state
+  for (const StateCopy& c : state_) {
+    const double* next =
+        c.output_slot >= 0 ? ws.slots[c.output_slot].data() : constants_[c.output_constant].data();
+    std::copy_n(next, c.size, ws.slots[c.input_slot].data());
+  }
 }
 
 void OnnxModel::Evaluate(Workspace& ws, const Eigen::VectorXd& obs,

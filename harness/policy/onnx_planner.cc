@@ -5,6 +5,7 @@
 
 #include <onnx/onnx_pb.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <sstream>
@@ -27,12 +28,14 @@ using onnx_graph::Value;
 namespace {
 
 const char* const kSupportedOps =
-    "Gemm, MatMul, Add, Sub, Mul, Div, Relu, Elu, LeakyRelu, Tanh, Sigmoid, Clip, Identity, "
-    "Constant, Flatten, Reshape, Concat, Unsqueeze, Squeeze";
+    "Gemm, MatMul, Add, Sub, Mul, Div, Max, Min, Relu, Elu, LeakyRelu, Tanh, Sigmoid, Softplus, "
+    "Exp, Log, Neg, Abs, Sqrt, Clip, Identity, Constant, Flatten, Reshape, Concat, Unsqueeze, "
+    "Squeeze, Slice, Gather, Split, Transpose, LSTM, GRU";
 
 }  // namespace
 
-void OnnxPlanner::Plan(const onnx::ModelProto& model, int input_width) {
+void OnnxPlanner::Plan(const onnx::ModelProto& model, int input_width,
+                       const std::vector<std::pair<std::string, std::string>>& state) {
   for (const auto& op : model.opset_import()) {
     if (op.domain().empty() || op.domain() == "ai.onnx") m_.opset_ = op.version();
   }
@@ -47,16 +50,51 @@ void OnnxPlanner::Plan(const onnx::ModelProto& model, int input_width) {
     v.constant = AddConstant(ReadTensor(t, "initializer '" + t.name() + "'"));
     values_[t.name()] = v;
   }
-  Input(g, input_width);
+  Input(g, input_width, state);
   for (int i = 0; i < g.node_size(); ++i) Node(g.node(i), i);
-  if (g.output_size() != 1)
-    Fail("expected one graph output (\"actions\"), got " + std::to_string(g.output_size()));
-  m_.output_name_ = g.output(0).name();
+  Outputs(g, state);
+}
+
+void OnnxPlanner::ExpectOne(size_t got, const std::string& what, const std::string& with_state,
+                            bool stateful) const {
+  if (got == 1) return;
+  // more than one without a declared state is what an undeclared recurrent export looks like
+  Fail("expected one " + what + (stateful ? with_state : "") + ", got " + std::to_string(got) +
+       (got > 1 && !stateful ? " (a recurrent model's manifest names its state in \"recurrent\")"
+                             : ""));
+}
+
+void OnnxPlanner::Outputs(const onnx::GraphProto& g,
+                          const std::vector<std::pair<std::string, std::string>>& state) {
+  for (const auto& [in_name, out_name] : state) {
+    if (std::none_of(g.output().begin(), g.output().end(),
+                     [&](const auto& o) { return o.name() == out_name; }))
+      Fail("recurrent state output '" + out_name + "' is not a graph output");
+  }
+  std::vector<std::string> actions;
+  for (const auto& o : g.output()) {
+    if (std::none_of(state.begin(), state.end(),
+                     [&](const auto& p) { return p.second == o.name(); }))
+      actions.push_back(o.name());
+  }
+  ExpectOne(actions.size(), "graph output (\"actions\")", " besides the recurrent state's",
+            !state.empty());
+  m_.output_name_ = actions[0];
   const Value& out = Get(m_.output_name_, "graph output");
   m_.output_shape_ = out.shape;
   m_.output_width_ = static_cast<int>(NumElements(out.shape));
   m_.output_slot_ = out.slot;
   m_.output_constant_ = out.constant;
+  for (const auto& [in_name, out_name] : state) {
+    const Value& in = values_.at(in_name);
+    const Value& next = Get(out_name, "recurrent state output");
+    if (NumElements(next.shape) != NumElements(in.shape))
+      Fail("recurrent state output '" + out_name + "' " + ShapeText(next.shape) +
+           " does not match its input '" + in_name + "' " + ShapeText(in.shape));
+    m_.state_.push_back(
+        {in.slot, next.slot, next.constant, static_cast<int>(NumElements(in.shape))});
+    m_.state_names_.push_back({in_name, out_name});
+  }
 }
 
 int OnnxPlanner::AddConstant(Eigen::VectorXd data) {
@@ -141,14 +179,21 @@ Eigen::VectorXd OnnxPlanner::ReadTensor(const onnx::TensorProto& t, const std::s
   return out;
 }
 
-void OnnxPlanner::Input(const onnx::GraphProto& g, int input_width) {
-  std::vector<const onnx::ValueInfoProto*> inputs;
+void OnnxPlanner::Input(const onnx::GraphProto& g, int input_width,
+                        const std::vector<std::pair<std::string, std::string>>& state) {
+  std::vector<const onnx::ValueInfoProto*> inputs, state_inputs(state.size(), nullptr);
   for (const auto& in : g.input()) {
-    if (!values_.count(in.name())) inputs.push_back(&in);
+    if (values_.count(in.name())) continue;
+    const auto it = std::find_if(state.begin(), state.end(),
+                                 [&](const auto& p) { return p.first == in.name(); });
+    if (it == state.end()) {
+      inputs.push_back(&in);
+    } else {
+      state_inputs[it - state.begin()] = &in;
+    }
   }
-  if (inputs.size() != 1)
-    Fail("expected one graph input (\"obs\") besides the initializers, got " +
-         std::to_string(inputs.size()));
+  ExpectOne(inputs.size(), "graph input (\"obs\") besides the initializers",
+            " and the recurrent state", !state.empty());
   const onnx::ValueInfoProto& in = *inputs[0];
   m_.input_name_ = in.name();
   const auto& type = in.type().tensor_type();
@@ -179,6 +224,18 @@ void OnnxPlanner::Input(const onnx::GraphProto& g, int input_width) {
   v.shape = shape;
   v.slot = AddSlot(width);
   values_[in.name()] = v;
+  // the recurrent state: fixed shapes, a symbolic batch taken as 1
+  for (size_t i = 0; i < state.size(); ++i) {
+    if (!state_inputs[i])
+      Fail("recurrent state input '" + state[i].first + "' is not a graph input");
+    Shape sshape;
+    for (const auto& d : state_inputs[i]->type().tensor_type().shape().dim())
+      sshape.push_back(d.has_dim_value() ? d.dim_value() : 1);
+    Value sv;
+    sv.shape = sshape;
+    sv.slot = AddSlot(Elements(sshape, "recurrent state input '" + state[i].first + "'"));
+    values_[state[i].first] = sv;
+  }
 }
 
 const Value& OnnxPlanner::Get(const std::string& name, const std::string& who) const {
@@ -239,10 +296,18 @@ std::vector<int64_t> OnnxPlanner::Axes(const NodeContext& c, int64_t rank, bool 
 }
 
 void OnnxPlanner::Emit(const NodeContext& c, OnnxModel::Step step, const Shape& shape,
-                       const std::string& detail) {
+                       const std::string& detail, int output) {
+  const Value out = EmitValue(c, std::move(step), shape);
+  Bind(c, out, detail, out.is_constant(), output);
+}
+
+Value OnnxPlanner::EmitValue(const NodeContext& c, OnnxModel::Step step, const Shape& shape) {
   step.size = static_cast<int>(Elements(shape, c.who));
   // a product reads k values per output value; everything else about one
-  const int64_t work = step.kind == onnx_graph::Kind::kMatMul ? step.size * step.k : step.size;
+  int64_t work = step.kind == onnx_graph::Kind::kMatMul ? step.size * step.k : step.size;
+  if (step.kind == onnx_graph::Kind::kLstm || step.kind == onnx_graph::Kind::kGru)
+    work = step.m * (step.kind == onnx_graph::Kind::kLstm ? 4 : 3) * step.hidden *
+           (step.k + step.hidden);
   if ((work_ += work) > kMaxWork)
     Fail(c.who + ": the model needs more than " + std::to_string(kMaxWork) +
          " multiply-adds per evaluation");
@@ -263,13 +328,13 @@ void OnnxPlanner::Emit(const NodeContext& c, OnnxModel::Step step, const Shape& 
     out.slot = step.out = AddSlot(step.size);
     m_.steps_.push_back(std::move(step));
   }
-  Bind(c, out, detail, all_constant);
+  return out;
 }
 
-void OnnxPlanner::Bind(const NodeContext& c, const Value& v, const std::string& detail,
-                       bool folded) {
-  if (c.node.output_size() < 1) Fail(c.who + ": has no output");
-  values_[c.node.output(0)] = v;
+void OnnxPlanner::Bind(const NodeContext& c, const Value& v, const std::string& detail, bool folded,
+                       int output) {
+  if (c.node.output_size() <= output) Fail(c.who + ": has no output " + std::to_string(output));
+  values_[c.node.output(output)] = v;
   m_.layers_.push_back(
       {c.node.name().empty() ? c.who.substr(5, c.who.find(' ', 5) - 5) : c.node.name(),
        c.node.op_type(), detail, v.shape, folded});
@@ -318,6 +383,20 @@ void OnnxPlanner::Node(const onnx::NodeProto& node, int index) {
   if (op == "Concat") return Concat(c);
   if (op == "Unsqueeze") return Unsqueeze(c);
   if (op == "Squeeze") return Squeeze(c);
+  if (op == "Max") return Binary(c, BinaryOp::kMax);
+  if (op == "Min") return Binary(c, BinaryOp::kMin);
+  if (op == "Softplus") return Unary(c, UnaryOp::kSoftplus, 0, "");
+  if (op == "Exp") return Unary(c, UnaryOp::kExp, 0, "");
+  if (op == "Log") return Unary(c, UnaryOp::kLog, 0, "");
+  if (op == "Neg") return Unary(c, UnaryOp::kNeg, 0, "");
+  if (op == "Abs") return Unary(c, UnaryOp::kAbs, 0, "");
+  if (op == "Sqrt") return Unary(c, UnaryOp::kSqrt, 0, "");
+  if (op == "Slice") return Slice(c);
+  if (op == "Gather") return Gather(c);
+  if (op == "Split") return Split(c);
+  if (op == "Transpose") return Transpose(c);
+  if (op == "LSTM") return Recurrent(c, true);
+  if (op == "GRU") return Recurrent(c, false);
   Fail(c.who + ": operator " + op + " is not supported (supported: " + kSupportedOps + ")");
 }
 

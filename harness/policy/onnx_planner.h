@@ -67,7 +67,9 @@ class OnnxPlanner {
     throw std::runtime_error(file_ + ": " + what);
   }
 
-  void Plan(const onnx::ModelProto& model, int input_width);
+  // `state`: (input, output) name pairs of a recurrent model's carried state (onnx_model.h).
+  void Plan(const onnx::ModelProto& model, int input_width,
+            const std::vector<std::pair<std::string, std::string>>& state = {});
 
  private:
   int AddConstant(Eigen::VectorXd data);
@@ -80,7 +82,13 @@ class OnnxPlanner {
   // A constant's value that must be a whole number (an axis, a dimension), as an integer.
   int64_t Whole(double v, const std::string& who, const std::string& what) const;
   Eigen::VectorXd ReadTensor(const onnx::TensorProto& t, const std::string& what) const;
-  void Input(const onnx::GraphProto& g, int input_width);
+  void Input(const onnx::GraphProto& g, int input_width,
+             const std::vector<std::pair<std::string, std::string>>& state);
+  // Fails unless `got` is 1, for the observation input and the actions output.
+  void ExpectOne(size_t got, const std::string& what, const std::string& with_state,
+                 bool stateful) const;
+  void Outputs(const onnx::GraphProto& g,
+               const std::vector<std::pair<std::string, std::string>>& state);
   const onnx_graph::Value& Get(const std::string& name, const std::string& who) const;
 
   // ----- one node -----
@@ -100,12 +108,20 @@ class OnnxPlanner {
   const Eigen::VectorXd& ConstIn(const NodeContext& c, size_t i, const std::string& what) const;
   std::vector<int64_t> Axes(const NodeContext& c, int64_t rank, bool from_input) const;
 
-  // Binds `name` to a value with `shape` produced by `step` (folded when all inputs are constant).
+  // Binds the node's output `output` to a value with `shape` produced by `step` (folded when
+  // all inputs are constant).
   void Emit(const NodeContext& c, OnnxModel::Step step, const onnx_graph::Shape& shape,
-            const std::string& detail);
-  // Binds the node's output to `v` without computing anything (reshapes, Identity, Constant).
+            const std::string& detail, int output = 0);
+  // The value `step` produces, not bound to a name (EmitValue of Emit).
+  onnx_graph::Value EmitValue(const NodeContext& c, OnnxModel::Step step,
+                              const onnx_graph::Shape& shape);
+  // Binds the node's output `output` to `v` without computing anything (reshapes, Identity,
+  // Constant).
   void Bind(const NodeContext& c, const onnx_graph::Value& v, const std::string& detail,
-            bool folded);
+            bool folded, int output = 0);
+  // Binds output `output` to the elements of `x` at `index` (row-major), shaped `shape`.
+  void GatherStep(const NodeContext& c, const onnx_graph::Value& x, std::vector<int> index,
+                  const onnx_graph::Shape& shape, const std::string& detail, int output = 0);
   void Alias(const NodeContext& c, const onnx_graph::Value& from, const onnx_graph::Shape& shape);
 
   void Node(const onnx::NodeProto& node, int index);
@@ -127,6 +143,11 @@ class OnnxPlanner {
   void Concat(const NodeContext& c);
   void Unsqueeze(const NodeContext& c);
   void Squeeze(const NodeContext& c);
+  void Slice(const NodeContext& c);
+  void Gather(const NodeContext& c);
+  void Split(const NodeContext& c);
+  void Transpose(const NodeContext& c);
+  void Recurrent(const NodeContext& c, bool lstm);
 
   OnnxModel& m_;
   std::string file_;

@@ -297,4 +297,283 @@ void OnnxPlanner::Squeeze(const NodeContext& c) {
   Alias(c, x, shape);
 }
 
+namespace {
+
+// Row-major strides of `shape`.
+std::vector<int64_t> Strides(const Shape& shape) {
+  std::vector<int64_t> st(shape.size(), 1);
+  for (size_t d = shape.size(); d-- > 1;) st[d - 1] = st[d] * shape[d];
+  return st;
+}
+
+// For each element of an output of `out_shape` (row-major), the input element `source` maps its
+// multi-index to.
+template <class F>
+std::vector<int> Indexes(const Shape& out_shape, F source) {
+  std::vector<int> index(static_cast<size_t>(NumElements(out_shape)));
+  std::vector<int64_t> at(out_shape.size(), 0);
+  for (size_t i = 0; i < index.size(); ++i) {
+    index[i] = static_cast<int>(source(at));
+    for (size_t d = out_shape.size(); d-- > 0;) {
+      if (++at[d] < out_shape[d]) break;
+      at[d] = 0;
+    }
+  }
+  return index;
+}
+
+}  // namespace
+
+void OnnxPlanner::GatherStep(const NodeContext& c, const Value& x, std::vector<int> index,
+                             const Shape& shape, const std::string& detail, int output) {
+  Hold(static_cast<int64_t>(index.size()));  // the index array
+  OnnxModel::Step s;
+  s.kind = Kind::kGather;
+  s.index_a = std::move(index);
+  NodeContext one{c.node, c.who, {&x}};
+  Emit(one, s, shape, detail, output);
+}
+
+void OnnxPlanner::Slice(const NodeContext& c) {
+  const Value& x = In(c, 0);
+  const int64_t rank = static_cast<int64_t>(x.shape.size());
+  std::vector<int64_t> starts, ends, axes, steps;
+  // exporters write INT64_MAX (or MIN) for "to the end": beyond 2^53 a double holds it only
+  // roughly, and any such bound clamps to the dimension anyway
+  constexpr double kHuge = 4.0e18;
+  auto ints = [&](size_t i, const char* what) {
+    std::vector<int64_t> out;
+    if (i < c.in.size() && c.in[i])
+      for (double v : ConstIn(c, i, what))
+        out.push_back(v >= kHuge    ? int64_t{1} << 60
+                      : v <= -kHuge ? -(int64_t{1} << 60)
+                                    : Whole(v, c.who, what));
+    return out;
+  };
+  if (m_.opset_ < 10) {
+    if (const auto* a = Attr(c, "starts")) starts.assign(a->ints().begin(), a->ints().end());
+    if (const auto* a = Attr(c, "ends")) ends.assign(a->ints().begin(), a->ints().end());
+    if (const auto* a = Attr(c, "axes")) axes.assign(a->ints().begin(), a->ints().end());
+  } else {
+    starts = ints(1, "starts");
+    ends = ints(2, "ends");
+    axes = ints(3, "axes");
+    steps = ints(4, "steps");
+  }
+  if (starts.size() != ends.size() || starts.empty())
+    Fail(c.who + ": expected as many starts as ends");
+  if (axes.empty())
+    for (size_t i = 0; i < starts.size(); ++i) axes.push_back(static_cast<int64_t>(i));
+  if (steps.empty()) steps.assign(starts.size(), 1);
+  if (axes.size() != starts.size() || steps.size() != starts.size())
+    Fail(c.who + ": expected one axis and one step per start");
+  std::vector<int64_t> first(rank, 0), step(rank, 1);
+  Shape shape = x.shape;
+  std::set<int64_t> seen;
+  for (size_t i = 0; i < starts.size(); ++i) {
+    int64_t a = axes[i];
+    if (a < -rank || a >= rank) Fail(c.who + ": axis " + std::to_string(a) + " out of range");
+    if (a < 0) a += rank;
+    if (!seen.insert(a).second) Fail(c.who + ": axis " + std::to_string(a) + " given twice");
+    const int64_t dim = x.shape[a], st = steps[i];
+    if (st == 0) Fail(c.who + ": a step of 0");
+    // the spec's clamping: negative positions count from the end; a positive step clamps to
+    // [0, dim], a negative one to [-1, dim - 1]
+    auto clamp = [&](int64_t v, bool end) {
+      if (v < 0) v += dim;
+      return st > 0 ? std::clamp<int64_t>(v, 0, dim)
+                    : std::clamp<int64_t>(v, end ? -1 : 0, dim - 1);
+    };
+    const int64_t b = clamp(starts[i], false), e = clamp(ends[i], true);
+    const int64_t n = st > 0 ? std::max<int64_t>(0, (e - b + st - 1) / st)
+                             : std::max<int64_t>(0, (b - e - st - 1) / -st);
+    first[a] = b;
+    step[a] = st;
+    shape[a] = n;
+  }
+  const std::vector<int64_t> in_strides = Strides(x.shape);
+  std::vector<int> index = Indexes(shape, [&](const std::vector<int64_t>& at) {
+    int64_t k = 0;
+    for (int64_t d = 0; d < rank; ++d) k += (first[d] + at[d] * step[d]) * in_strides[d];
+    return k;
+  });
+  GatherStep(c, x, std::move(index), shape, ShapeText(x.shape) + " -> " + ShapeText(shape));
+}
+
+void OnnxPlanner::Gather(const NodeContext& c) {
+  const Value& x = In(c, 0);
+  const Value& iv = In(c, 1);
+  const Eigen::VectorXd& indices = ConstIn(c, 1, "indices");
+  const int64_t rank = static_cast<int64_t>(x.shape.size());
+  int64_t axis = IntAttr(c, "axis", 0);
+  if (rank == 0 || axis < -rank || axis >= rank) Fail(c.who + ": axis out of range");
+  if (axis < 0) axis += rank;
+  const int64_t dim = x.shape[axis];
+  std::vector<int64_t> idx;
+  for (double v : indices) {
+    int64_t k = Whole(v, c.who, "index");
+    if (k < -dim || k >= dim)
+      Fail(c.who + ": index " + std::to_string(k) + " out of range for axis of " +
+           std::to_string(dim));
+    idx.push_back(k < 0 ? k + dim : k);
+  }
+  Shape shape(x.shape.begin(), x.shape.begin() + axis);
+  shape.insert(shape.end(), iv.shape.begin(), iv.shape.end());
+  shape.insert(shape.end(), x.shape.begin() + axis + 1, x.shape.end());
+  const std::vector<int64_t> in_strides = Strides(x.shape);
+  const int64_t q = static_cast<int64_t>(iv.shape.size());
+  const std::vector<int64_t> idx_strides = Strides(iv.shape);
+  std::vector<int> index = Indexes(shape, [&](const std::vector<int64_t>& at) {
+    int64_t k = 0, flat = 0;
+    for (int64_t d = 0; d < axis; ++d) k += at[d] * in_strides[d];
+    for (int64_t d = 0; d < q; ++d) flat += at[axis + d] * idx_strides[d];
+    k += idx[flat] * in_strides[axis];
+    for (int64_t d = axis + 1; d < rank; ++d) k += at[d + q - 1] * in_strides[d];
+    return k;
+  });
+  GatherStep(c, x, std::move(index), shape, "axis=" + std::to_string(axis));
+}
+
+void OnnxPlanner::Split(const NodeContext& c) {
+  const Value& x = In(c, 0);
+  const int64_t rank = static_cast<int64_t>(x.shape.size());
+  int64_t axis = IntAttr(c, "axis", 0);
+  if (rank == 0 || axis < -rank || axis >= rank) Fail(c.who + ": axis out of range");
+  if (axis < 0) axis += rank;
+  const int outputs = c.node.output_size();
+  std::vector<int64_t> sizes;
+  if (m_.opset_ >= 13 && c.in.size() > 1 && c.in[1]) {
+    for (double v : ConstIn(c, 1, "split")) sizes.push_back(Whole(v, c.who, "split"));
+  } else if (const auto* a = Attr(c, "split")) {
+    sizes.assign(a->ints().begin(), a->ints().end());
+  } else {
+    if (outputs < 1 || x.shape[axis] % outputs != 0)
+      Fail(c.who + ": axis of " + std::to_string(x.shape[axis]) + " does not split into " +
+           std::to_string(outputs) + " equal parts");
+    sizes.assign(outputs, x.shape[axis] / outputs);
+  }
+  int64_t total = 0;
+  for (int64_t n : sizes) {
+    if (n < 0) Fail(c.who + ": a negative split size");
+    total += n;
+  }
+  if (static_cast<int>(sizes.size()) != outputs || total != x.shape[axis])
+    Fail(c.who + ": split sizes do not add up to the axis (" + std::to_string(x.shape[axis]) +
+         ") or do not match the " + std::to_string(outputs) + " outputs");
+  const std::vector<int64_t> in_strides = Strides(x.shape);
+  int64_t offset = 0;
+  for (int o = 0; o < outputs; ++o) {
+    Shape shape = x.shape;
+    shape[axis] = sizes[o];
+    std::vector<int> index = Indexes(shape, [&](const std::vector<int64_t>& at) {
+      int64_t k = 0;
+      for (int64_t d = 0; d < rank; ++d) k += (at[d] + (d == axis ? offset : 0)) * in_strides[d];
+      return k;
+    });
+    if (!c.node.output(o).empty())
+      GatherStep(c, x, std::move(index), shape, "axis=" + std::to_string(axis), o);
+    offset += sizes[o];
+  }
+}
+
+void OnnxPlanner::Transpose(const NodeContext& c) {
+  const Value& x = In(c, 0);
+  const int64_t rank = static_cast<int64_t>(x.shape.size());
+  std::vector<int64_t> perm;
+  if (const auto* a = Attr(c, "perm")) perm.assign(a->ints().begin(), a->ints().end());
+  if (perm.empty())
+    for (int64_t d = rank; d-- > 0;) perm.push_back(d);
+  std::vector<int64_t> sorted = perm;
+  std::sort(sorted.begin(), sorted.end());
+  for (int64_t d = 0; d < rank; ++d) {
+    if (static_cast<int64_t>(sorted.size()) != rank || sorted[d] != d)
+      Fail(c.who + ": perm is not a permutation of the " + std::to_string(rank) + " axes");
+  }
+  Shape shape;
+  for (int64_t p : perm) shape.push_back(x.shape[p]);
+  const std::vector<int64_t> in_strides = Strides(x.shape);
+  std::vector<int> index = Indexes(shape, [&](const std::vector<int64_t>& at) {
+    int64_t k = 0;
+    for (int64_t d = 0; d < rank; ++d) k += at[d] * in_strides[perm[d]];
+    return k;
+  });
+  GatherStep(c, x, std::move(index), shape, ShapeText(x.shape) + " -> " + ShapeText(shape));
+}
+
+void OnnxPlanner::Recurrent(const NodeContext& c, bool lstm) {
+  const int64_t gates = lstm ? 4 : 3;
+  const int64_t h = IntAttr(c, "hidden_size", 0);
+  if (h <= 0) Fail(c.who + ": expected a hidden_size attribute > 0");
+  if (const auto* a = Attr(c, "direction"); a && a->s() != "forward")
+    Fail(c.who + ": direction " + a->s() + " is not supported (forward only)");
+  if (Attr(c, "clip")) Fail(c.who + ": a cell clip is not supported");
+  if (IntAttr(c, "layout", 0) != 0) Fail(c.who + ": layout 1 (batch first) is not supported");
+  if (lstm && IntAttr(c, "input_forget", 0) != 0) Fail(c.who + ": input_forget is not supported");
+  if (const auto* a = Attr(c, "activations")) {
+    const std::vector<std::string> defaults =
+        lstm ? std::vector<std::string>{"Sigmoid", "Tanh", "Tanh"}
+             : std::vector<std::string>{"Sigmoid", "Tanh"};
+    if (std::vector<std::string>(a->strings().begin(), a->strings().end()) != defaults)
+      Fail(c.who + ": only the default activations are supported");
+  }
+  const Value& x = In(c, 0);
+  const Value& w = In(c, 1);
+  const Value& r = In(c, 2);
+  auto optional = [&](size_t i) { return i < c.in.size() ? c.in[i] : nullptr; };
+  if (x.shape.size() != 3 || x.shape[1] != 1)
+    Fail(c.who + ": expected X of shape [seq, 1, input], got " + ShapeText(x.shape));
+  const int64_t seq = x.shape[0], k = x.shape[2];
+  if (w.shape != Shape{1, gates * h, k} || r.shape != Shape{1, gates * h, h})
+    Fail(c.who + ": expected W " + ShapeText({1, gates * h, k}) + " and R " +
+         ShapeText({1, gates * h, h}) + ", got " + ShapeText(w.shape) + " and " +
+         ShapeText(r.shape));
+  if (const Value* lens = optional(4)) {
+    const Eigen::VectorXd& l = ConstIn(c, 4, "sequence_lens");
+    if (l.size() != 1 || l[0] != static_cast<double>(seq))
+      Fail(c.who + ": sequence_lens other than the whole sequence is not supported");
+    (void)lens;
+  }
+  if (lstm && optional(7)) Fail(c.who + ": peepholes (P) are not supported");
+  OnnxModel::Step s;
+  s.kind = lstm ? Kind::kLstm : Kind::kGru;
+  s.hidden = h;
+  s.k = k;
+  s.m = seq;
+  s.linear_before_reset = !lstm && IntAttr(c, "linear_before_reset", 0) != 0;
+  std::vector<const Value*> in = {&x, &w, &r};
+  if (const Value* b = optional(3)) {
+    if (b->shape != Shape{1, 2 * gates * h})
+      Fail(c.who + ": expected B " + ShapeText({1, 2 * gates * h}) + ", got " +
+           ShapeText(b->shape));
+    s.rnn_bias = static_cast<int>(in.size());
+    in.push_back(b);
+  }
+  const Shape state{1, 1, h};
+  if (const Value* h0 = optional(5)) {
+    if (NumElements(h0->shape) != h) Fail(c.who + ": expected initial_h of " + ShapeText(state));
+    s.rnn_h0 = static_cast<int>(in.size());
+    in.push_back(h0);
+  }
+  if (const Value* c0 = lstm ? optional(6) : nullptr) {
+    if (NumElements(c0->shape) != h) Fail(c.who + ": expected initial_c of " + ShapeText(state));
+    s.rnn_c0 = static_cast<int>(in.size());
+    in.push_back(c0);
+  }
+  NodeContext all{c.node, c.who, in};
+  const int64_t packed = seq * h + h + (lstm ? h : 0);
+  const Value out = EmitValue(all, s, {packed});
+  const std::string detail = std::to_string(k) + " -> " + std::to_string(h) +
+                             (s.linear_before_reset ? ", linear_before_reset" : "");
+  // Y [seq, 1, 1, h], Y_h and Y_c [1, 1, h]: slices of the packed result
+  const std::vector<std::pair<int64_t, Shape>> outputs = {
+      {0, {seq, 1, 1, h}}, {seq * h, state}, {seq * h + h, state}};
+  for (int o = 0; o < c.node.output_size() && o < (lstm ? 3 : 2); ++o) {
+    if (c.node.output(o).empty()) continue;
+    const auto& [offset, shape] = outputs[o];
+    std::vector<int> index(static_cast<size_t>(NumElements(shape)));
+    for (size_t i = 0; i < index.size(); ++i) index[i] = static_cast<int>(offset + i);
+    GatherStep(c, out, std::move(index), shape, detail, o);
+  }
+}
+
 }  // namespace solobench::policy

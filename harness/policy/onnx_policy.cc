@@ -23,7 +23,7 @@ PolicyFiles LoadPolicyFiles(const fs::path& file) {
                              file.filename().string() + " that the policy names, got \"" + m.file +
                              "\"");
   LoadNormalizer(files.manifest);
-  files.model = OnnxModel::Load(m.model_path, m.observation_width());
+  files.model = OnnxModel::Load(m.model_path, m.observation_width(), m.recurrent);
   return files;
 }
 

@@ -156,3 +156,50 @@ TEST(Cli, PolicyInfoAndEvalReadATgPolicyFile) {
 }
 
 }  // namespace
+
+// Every worked export of docs/examples/policies: `policy info` names its stack's layout, and
+// `run` takes it through an episode at the rates its manifest was trained at, end to end.
+TEST(Cli, EveryWorkedExportRunsAnEpisode) {
+  const std::string root = std::string(SOLOBENCH_SOURCE_DIR) + "/docs/examples/policies/";
+  struct Case {
+    std::string folder, robot, layout;
+    int physics_hz;
+  };
+  const std::vector<Case> cases = {
+      {"legged_gym_solo8", "solo8", "stock legged_gym", 200},
+      {"cassi_fork_solo8", "solo8", "the solo8 fork of legged_gym", 200},
+      {"isaaclab_solo12", "solo12", "Isaac Lab style", 200},
+      {"rsl_rl2_solo9", "solo9", "observation normalizer outside the graph", 1000},
+      {"rsl_rl3_solo12", "solo12", "stock legged_gym", 1000},
+      {"lstm_solo9", "solo9", "recurrent actor (rsl_rl's LSTM / GRU export)", 1000}};
+  const auto dir = solobench::testing::ProcessTempDir("cli_test_") / "exports";
+  std::filesystem::create_directories(dir);
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.folder);
+    const std::string manifest = root + c.folder + "/policy.json";
+    const Result info = RunSolobench("policy info " + manifest);
+    ASSERT_EQ(info.exit_code, 0) << info.output;
+    EXPECT_NE(info.output.find(c.layout), std::string::npos) << info.output;
+    const auto scenario = dir / (c.folder + ".json");
+    std::ofstream(scenario) << R"({"name": ")" << c.folder << R"(", "robots": [{"robot": ")"
+                            << c.robot << R"("}], "gaits": ["trot"],
+      "policy": {"backend": "onnx", "file": ")"
+                            << manifest << R"("},
+      "physics_hz": )" << c.physics_hz
+                            << R"(, "control_hz": 50, "duration_s": 1, "episodes": 1,
+      "metrics": {"steady_start_s": 0.5},
+      "commands": {"kind": "constant", "vx_m_s": 0.5, "yaw_rate_rad_s": -0.3}})";
+    const auto out = dir / c.folder;
+    const Result run = RunSolobench("run " + scenario.string() + " -o " + out.string());
+    ASSERT_EQ(run.exit_code, 0) << run.output;
+    std::ifstream csv(out / "episodes.csv");
+    std::string header, row, extra;
+    std::getline(csv, header);
+    std::getline(csv, row);
+    EXPECT_FALSE(std::getline(csv, extra)) << "one episode, one row";
+    // the episode ended as a robot does (survived or fell), not in an error or a divergence
+    EXPECT_TRUE(row.find(",survived,") != std::string::npos ||
+                row.find(",fell,") != std::string::npos)
+        << row;
+  }
+}

@@ -91,7 +91,7 @@ TEST(PolicyManifest, UnknownKey) {
                 "joint_order, observation, clip_observations, action, action_scale, "
                 "clip_actions, control_hz, physics_dt_s, decimation, pd, torque_limit_Nm, "
                 "velocity_cutoff, "
-                "normalizer, default_pose_rad, got unknown key \"dropout\"");
+                "recurrent, normalizer, default_pose_rad, got unknown key \"dropout\"");
 }
 
 TEST(PolicyManifest, MissingKeys) {

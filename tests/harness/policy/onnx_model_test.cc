@@ -6,8 +6,10 @@
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <thread>
 
+#include "harness/policy/onnx_policy.h"
 #include "tests/harness/policy/onnx_builder.h"
 #include "tests/harness/policy/onnx_test_util.h"
 
@@ -169,5 +171,85 @@ TEST(OnnxModel, MatchesPyTorchOnTheExportedFixture) {
   }
 }
 
+// Every worked example of docs/examples/policies (fixtures/make_export_fixtures.py: legged_gym,
+// its solo8 fork, Isaac Lab, rsl_rl 2.x with its normalizer outside, rsl_rl 3.x-style operators,
+// an LSTM actor) and a two-layer GRU: our outputs match PyTorch's, in order, the recurrent
+// ones carrying their state from one observation to the next.
+TEST(OnnxModel, MatchesPyTorchOnEveryExportedLayout) {
+  const std::filesystem::path root(SOLOBENCH_SOURCE_DIR);
+  const std::vector<std::string> names = {"legged_gym_solo8", "cassi_fork_solo8", "isaaclab_solo12",
+                                          "rsl_rl2_solo9",    "rsl_rl3_solo12",   "lstm_solo9"};
+  std::vector<std::pair<std::filesystem::path, std::shared_ptr<const OnnxModel>>> models;
+  std::vector<std::optional<ObsNormalizer>> normalizers;
+  for (const auto& name : names) {
+    const auto dir = root / "docs/examples/policies" / name;
+    const PolicyFiles f = LoadPolicyFiles(dir / "policy.json");
+    models.emplace_back(dir / "samples.json", f.model);
+    normalizers.push_back(f.manifest.normalizer);
+  }
+  const auto gru = root / "tests/harness/policy/fixtures/gru2";
+  models.emplace_back(gru / "samples.json",
+                      OnnxModel::Load(gru / "gru2.onnx", 10, {{"h_in", "h_out"}}));
+  normalizers.emplace_back();
+  EXPECT_EQ(models[5].second->state().size(), 2u);
+  for (size_t m = 0; m < models.size(); ++m) {
+    SCOPED_TRACE(models[m].first.string());
+    std::ifstream in(models[m].first);
+    const auto samples = nlohmann::json::parse(in);
+    ASSERT_EQ(samples["obs"].size(), samples["actions"].size());
+    auto ws = models[m].second->NewWorkspace();
+    for (size_t i = 0; i < samples["obs"].size(); ++i) {
+      SCOPED_TRACE(i);
+      Vec obs = ToVec(samples["obs"][i].get<std::vector<double>>());
+      if (const auto& n = normalizers[m]) {
+        for (int k = 0; k < obs.size(); ++k)
+          obs[k] = (obs[k] - n->mean[k]) / (n->std[k] + n->epsilon);
+      }
+      Vec y;
+      models[m].second->Evaluate(ws, obs, &y);
+      ExpectNear(y, ToVec(samples["actions"][i].get<std::vector<double>>()), 1e-5);
+    }
+  }
+}
+
+// A recurrent model's state is the workspace's: a fresh one starts from zeros again, and one
+// evaluated before does not give the first output twice.
+TEST(OnnxModel, RecurrentStateLivesInTheWorkspace) {
+  const auto dir =
+      std::filesystem::path(SOLOBENCH_SOURCE_DIR) / "tests/harness/policy/fixtures/gru2";
+  const auto model = OnnxModel::Load(dir / "gru2.onnx", 10, {{"h_in", "h_out"}});
+  const Vec obs = Vec::Constant(10, 0.5);
+  auto a = model->NewWorkspace(), b = model->NewWorkspace();
+  Vec first, second, fresh;
+  model->Evaluate(a, obs, &first);
+  model->Evaluate(a, obs, &second);
+  model->Evaluate(b, obs, &fresh);
+  EXPECT_EQ(first, fresh);
+  EXPECT_GT((first - second).norm(), 1e-6);
+}
+
+// Without the manifest's "recurrent", a model with state inputs is refused, saying why.
+TEST(OnnxModel, AStateInputNotDeclaredIsRefused) {
+  const auto dir =
+      std::filesystem::path(SOLOBENCH_SOURCE_DIR) / "tests/harness/policy/fixtures/gru2";
+  try {
+    OnnxModel::Load(dir / "gru2.onnx", 10);
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("expected one graph input (\"obs\") besides the "
+                                         "initializers, got 2 (a recurrent model's manifest "
+                                         "names its state in \"recurrent\")"),
+              std::string::npos)
+        << e.what();
+  }
+  try {
+    OnnxModel::Load(dir / "gru2.onnx", 10, {{"h_in", "h_next"}});
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("recurrent state output 'h_next' is not a graph output"),
+              std::string::npos)
+        << e.what();
+  }
+}
 }  // namespace
 }  // namespace solobench::policy::testing

@@ -3,6 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <map>
+
+#include "harness/sim/observation.h"
+#include "harness/sim/world.h"
 
 #include "tests/harness/policy/onnx_builder.h"
 #include "tests/source_paths.h"
@@ -342,5 +346,140 @@ TEST(OnnxPolicy, WidthMismatchesAreLoadErrors) {
             "onnx: params: expected no keys, got {\"temperature\":1}");
 }
 
+// ---- the worked examples of docs/examples/policies, against each stack's own observation ----
+
+// States a robot passes through: spinning in free fall (past ±120° and 180° of yaw, where
+// quaternion conventions part), joints moving under a PD toward other angles.
+std::vector<sim::RobotState> RecordedStates(const sim::RobotModel& model) {
+  sim::WorldOptions options;
+  options.gravity_W.setZero();
+  sim::World world(model, options, sim::TerrainSpec{}, sim::HeightField{});
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = Eigen::Quaterniond(Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, 2, 3).normalized()))
+                   .toRotationMatrix();
+  X.translation() = Eigen::Vector3d(0.2, -0.1, 1.5);
+  const int n = model.num_dofs();
+  Eigen::VectorXd q(n), dq = Eigen::VectorXd::LinSpaced(n, -1.0, 1.0);
+  for (int j = 0; j < n; ++j) q[j] = model.joints[j].default_rad + 0.05 * (j - n / 2);
+  world.Reset(X, Eigen::Vector3d(0.4, -0.2, 0.1), Eigen::Vector3d(0.3, -0.2, 3.0), q, dq);
+  std::vector<sim::JointCommand> cmd(n);
+  for (int j = 0; j < n; ++j) cmd[j] = {model.joints[j].default_rad - 0.2, 0.0, 3.0, 0.1, 0.0};
+  world.SetCommand(cmd);
+  std::vector<sim::RobotState> out;
+  for (int step = 0; step <= 1500; ++step) {
+    if (step % 250 == 0) out.push_back(sim::Observe(world));
+    world.Step();
+  }
+  return out;
+}
+
+// legged_gym's quat_rotate_inverse, from the quaternion's components (x, y, z, w).
+Eigen::Vector3d QuatRotateInverse(const Eigen::Vector4d& xyzw, const Eigen::Vector3d& v) {
+  const Eigen::Vector3d u = xyzw.head<3>();
+  const double w = xyzw[3];
+  return v * (2.0 * w * w - 1.0) - u.cross(v) * w * 2.0 + u * u.dot(v) * 2.0;
+}
+
+struct StackInputs {
+  double vx = 0.6, yaw_rate = -0.4;
+  Eigen::VectorXd previous_action;  // network order
+};
+
+// What legged_gym's compute_observations (and its solo8 fork, and Isaac Lab's velocity task)
+// give at `s`, written from the stacks' formulas: world velocities rotated by the inverse of the
+// base quaternion, commands scaled, joints looked up by name in the network's order.
+std::vector<double> StackObservation(const std::string& stack, const sim::RobotState& s,
+                                     const sim::RobotModel& robot,
+                                     const std::vector<std::string>& network_joints,
+                                     const std::map<std::string, double>& default_pose,
+                                     const StackInputs& in) {
+  Eigen::Vector4d q(s.q_WR.x(), s.q_WR.y(), s.q_WR.z(), s.q_WR.w());
+  q *= s.q_WR_sign;  // the simulator's own quaternion, as Isaac Gym's root state holds it
+  const bool isaac = stack == "isaaclab";
+  const double lin = isaac ? 1.0 : 2.0, ang = isaac ? 1.0 : 0.25, vel = isaac ? 1.0 : 0.05;
+  std::vector<double> obs;
+  auto push = [&](const Eigen::VectorXd& v) {
+    obs.insert(obs.end(), v.data(), v.data() + v.size());
+  };
+  if (isaac) {
+    Eigen::Vector4d wxyz(q[3], q[0], q[1], q[2]);
+    if (wxyz[0] < 0) wxyz = -wxyz;  // math_utils.quat_unique
+    push(wxyz);
+  }
+  push(lin * QuatRotateInverse(q, s.v_WB_W));
+  push(ang * QuatRotateInverse(q, s.w_WB_W));
+  push(QuatRotateInverse(q, Eigen::Vector3d(0, 0, -1)));
+  if (stack == "cassi_fork") {
+    push(Eigen::Vector4d(2.0 * in.vx, 0, 0, 1).head(1));
+    Eigen::VectorXd skill = Eigen::VectorXd::Zero(6);
+    skill[2] = 1;
+    push(skill);
+  } else {
+    push(Eigen::Vector3d(lin * in.vx, 0.0, ang * in.yaw_rate));
+  }
+  auto joint = [&](const std::string& name) {
+    for (int j = 0; j < robot.num_dofs(); ++j)
+      if (robot.joints[j].name == name) return j;
+    return -1;
+  };
+  for (const auto& name : network_joints) {
+    const int j = joint(name);
+    const double d = default_pose.count(name) ? default_pose.at(name) : robot.joints[j].default_rad;
+    obs.push_back(s.q[j] - d);
+  }
+  for (const auto& name : network_joints) obs.push_back(vel * s.dq[joint(name)]);
+  push(in.previous_action);
+  return obs;
+}
+
+TEST(OnnxPolicy, WorkedExamplesObserveAsTheirStacksDo) {
+  const fs::path root = fs::path(SOLOBENCH_SOURCE_DIR) / "docs/examples/policies";
+  struct Case {
+    std::string folder, stack;
+    std::vector<std::string> joints;  // the stack's own joint order, written here
+  };
+  const std::vector<std::string> solo8 = {"FL_HFE", "FL_KFE", "FR_HFE", "FR_KFE",
+                                          "HL_HFE", "HL_KFE", "HR_HFE", "HR_KFE"};
+  const std::vector<std::string> solo9 = {"FL_HFE", "FL_KFE", "FR_HFE", "FR_KFE", "waist",
+                                          "HL_HFE", "HL_KFE", "HR_HFE", "HR_KFE"};
+  std::vector<std::string> breadth_first, solo12;
+  for (const char* leg : {"FL", "FR", "HL", "HR"})
+    for (const char* j : {"HAA", "HFE", "KFE"}) solo12.push_back(std::string(leg) + "_" + j);
+  for (const char* j : {"HAA", "HFE", "KFE"})
+    for (const char* leg : {"FL", "FR", "HL", "HR"})
+      breadth_first.push_back(std::string(leg) + "_" + j);
+  const std::vector<Case> cases = {
+      {"legged_gym_solo8", "legged_gym", solo8},      {"cassi_fork_solo8", "cassi_fork", solo8},
+      {"isaaclab_solo12", "isaaclab", breadth_first}, {"rsl_rl2_solo9", "legged_gym", solo9},
+      {"rsl_rl3_solo12", "legged_gym", solo12},       {"lstm_solo9", "legged_gym", solo9}};
+  const std::map<std::string, double> fork_pose = {
+      {"FL_HFE", 1.0},  {"FL_KFE", -2.0}, {"FR_HFE", 1.0},  {"FR_KFE", -2.0},
+      {"HL_HFE", -1.0}, {"HL_KFE", 2.0},  {"HR_HFE", -1.0}, {"HR_KFE", 2.0}};
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.folder);
+    episode::PolicySpec spec;
+    spec.file = (root / c.folder / "policy.json").string();
+    const PolicyManifest m = LoadPolicyFiles(spec.file).manifest;
+    const sim::RobotModel robot = sim::LoadRobotModel(kRobots, m.robot);
+    const OnnxPolicy policy(spec, robot);
+    const int n = robot.num_dofs();
+    StackInputs in;
+    in.previous_action = Eigen::VectorXd::LinSpaced(n, -0.3, 0.5);
+    Eigen::VectorXd targets = Eigen::VectorXd::Zero(n), positions = Eigen::VectorXd::Zero(n);
+    const auto pose = m.robot == "solo8" ? fork_pose : std::map<std::string, double>{};
+    int flips = 0;
+    for (const sim::RobotState& s : RecordedStates(robot)) {
+      std::vector<double> got(policy.observation().size());
+      policy.observation().Build(
+          s, {{in.vx, in.yaw_rate}, &in.previous_action, &targets, &positions}, got.data());
+      const std::vector<double> want = StackObservation(c.stack, s, robot, c.joints, pose, in);
+      ASSERT_EQ(got.size(), want.size());
+      ASSERT_EQ(static_cast<int>(got.size()), policy.model().input_width());
+      for (size_t k = 0; k < got.size(); ++k) EXPECT_NEAR(got[k], want[k], 1e-6) << "value " << k;
+      if (s.q_WR_sign < 0) ++flips;
+    }
+    EXPECT_GT(flips, 0) << "the states should include a turn where the quaternion's sign matters";
+  }
+}
 }  // namespace
 }  // namespace solobench::policy
