@@ -153,15 +153,26 @@ ProportionTest TwoProportionTest(long k1, long n1, long k2, long n2, double conf
 MeanTest WelchTest(const std::vector<double>& a, const std::vector<double>& b, double confidence) {
   if (!(confidence > 0 && confidence < 1))
     throw std::invalid_argument("WelchTest: confidence must be in (0, 1)");
+  return WelchTestFromSummary(
+      {Mean(a), a.size() < 2 ? kNaN : StdDev(a), static_cast<long>(a.size())},
+      {Mean(b), b.size() < 2 ? kNaN : StdDev(b), static_cast<long>(b.size())}, confidence);
+}
+
+MeanTest WelchTestFromSummary(const SampleSummary& a, const SampleSummary& b, double confidence) {
+  if (!(confidence > 0 && confidence < 1))
+    throw std::invalid_argument("WelchTest: confidence must be in (0, 1)");
   MeanTest r;
-  r.mean1 = Mean(a);
-  r.mean2 = Mean(b);
+  r.mean1 = a.n > 0 ? a.mean : kNaN;
+  r.mean2 = b.n > 0 ? b.mean : kNaN;
   r.diff = r.mean1 - r.mean2;  // NaN when either side is empty
-  if (a.size() < 2 || b.size() < 2) return r;
-  const double n1 = static_cast<double>(a.size()), n2 = static_cast<double>(b.size());
-  const double s1 = StdDev(a), s2 = StdDev(b);
-  const double v1 = s1 * s1 / n1, v2 = s2 * s2 / n2;  // squared standard errors of the means
+  if (a.n < 2 || b.n < 2) return r;
+  const double n1 = static_cast<double>(a.n), n2 = static_cast<double>(b.n);
+  const double v1 = a.std * a.std / n1, v2 = b.std * b.std / n2;  // squared standard errors
   const double v = v1 + v2;
+  if (std::isnan(v) || std::isnan(r.diff)) {
+    r.diff = r.t = r.df = r.p_value = r.diff_low = r.diff_high = kNaN;
+    return r;
+  }
   if (v == 0) {
     // no spread on either side: the observed means are the means, exactly
     r.t = r.diff == 0 ? 0.0 : std::copysign(std::numeric_limits<double>::infinity(), r.diff);

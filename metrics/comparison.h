@@ -80,6 +80,16 @@ struct MeanTest {
 // confidence outside (0, 1).
 MeanTest WelchTest(const std::vector<double>& a, const std::vector<double>& b, double confidence);
 
+// A sample as a baseline file keeps it: mean, sample standard deviation (n − 1; NaN below two
+// values) and size.
+struct SampleSummary {
+  double mean = kNaN, std = kNaN;
+  long n = 0;
+};
+// Welch's test from the two samples' summaries alone, the same numbers as WelchTest on the
+// samples themselves. A NaN mean or std (with n >= 2) makes every derived field NaN.
+MeanTest WelchTestFromSummary(const SampleSummary& a, const SampleSummary& b, double confidence);
+
 // How far a single continuous value may move from its baseline, in the metric's units (abs) and
 // as a fraction of |baseline| (rel). Both 0: exact equality.
 struct Tolerance {

@@ -23,6 +23,7 @@ int Main(int argc, char** argv) {
   int exit_code = 0;
   AddRunCommand(app, global, exit_code);
   AddValidateCommand(app, global, exit_code);
+  AddCheckCommand(app, global, exit_code);
   AddSchemaCommand(app, global, exit_code);
   AddReportCommand(app, global, exit_code);
   AddRenderCommand(app, global, exit_code);

@@ -30,6 +30,7 @@ void AddPolicyCommand(CLI::App& app, const GlobalOptions& global, int& exit_code
 void AddRenderCommand(CLI::App& app, const GlobalOptions& global, int& exit_code);
 void AddTrainCommand(CLI::App& app, const GlobalOptions& global, int& exit_code);
 void AddSchemaCommand(CLI::App& app, const GlobalOptions& global, int& exit_code);
+void AddCheckCommand(CLI::App& app, const GlobalOptions& global, int& exit_code);
 
 // Entry point: parses, runs, and turns exceptions into a message and an exit code:
 // core::WriteError is kExitWriteFailed, any other exception and every command-line error

@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "harness/cli/cli.h"
+#include "harness/cli/run_scenarios.h"
 #include "harness/core/output_file.h"
 #include "harness/run/outputs.h"
 #include "harness/run/plan.h"
@@ -22,6 +23,12 @@ namespace solobench::cli {
 namespace {
 
 std::atomic<bool> g_interrupted{false};
+
+// Where the tables go when a caller prints its own summary instead.
+std::ostream& null_stream() {
+  static std::ostream sink(nullptr);
+  return sink;
+}
 
 // First Ctrl-C: finish cleanly. Second: the default action (the user means it).
 void OnSigint(int) {
@@ -42,20 +49,6 @@ void WriteTrajectoryIndex(const std::vector<metrics::EpisodeRecord>& records,
       reports::WriteTrajectoryIndexLine(r, r.job_hash + ".csv", index.stream());
   index.Commit();
 }
-
-struct RunCliOptions {
-  std::vector<std::string> files;
-  std::string out;
-  int threads = 0;
-  std::vector<std::string> sets;
-  int episodes = 0;
-  bool resume = false;
-  std::string shard;
-  std::string formats;
-  int trajectories = 1;
-  int render = 0;
-  bool render_failed = false;
-};
 
 // Renders chosen episodes into DIR/renders/: an MP4 and a still at the middle (the end, for an
 // episode that did not survive: the moment it fell), named with the job hash so the HTML
@@ -168,7 +161,10 @@ run::RunSummary RunEpisodes(const run::Plan& plan, run::ResultStore& store, int6
   return summary;
 }
 
-int Run(const RunCliOptions& o, const GlobalOptions& global, const std::vector<std::string>& argv) {
+}  // namespace
+
+int RunScenarios(const RunCliOptions& o, const GlobalOptions& global,
+                 const std::vector<std::string>& argv, RunOutcome* outcome) {
   run::PlanOptions plan_options;
   plan_options.sets = o.sets;
   plan_options.robots_dir = global.robots_dir;
@@ -219,15 +215,18 @@ int Run(const RunCliOptions& o, const GlobalOptions& global, const std::vector<s
   req.run_provenance = store.RunProvenance();
   req.robots_dir = global.robots_dir;
   req.planned_episodes = jobs.size();
-  const auto written = run::WriteOutputs(records, outputs.context, req, std::cout);
+  const auto written =
+      run::WriteOutputs(records, outputs.context, req, o.quiet_tables ? null_stream() : std::cout);
   std::cerr << "wrote";
   for (const auto& p : written) std::cerr << " " << p.filename().string();
   std::cerr << " in " << dir.string() << "\n";
-  if (summary.interrupted) return kExitInterrupted;
-  return ReportErrorEpisodes(records, dir);
+  const int code = summary.interrupted ? kExitInterrupted : ReportErrorEpisodes(records, dir);
+  if (outcome) {
+    outcome->records = std::move(records);
+    outcome->dir = dir;
+  }
+  return code;
 }
-
-}  // namespace
 
 void AddRunCommand(CLI::App& app, const GlobalOptions& global, int& exit_code) {
   auto o = std::make_shared<RunCliOptions>();
@@ -262,7 +261,7 @@ void AddRunCommand(CLI::App& app, const GlobalOptions& global, int& exit_code) {
     if (!o->out.empty()) argv.push_back("--out=" + o->out);
     if (!o->shard.empty()) argv.push_back("--shard=" + o->shard);
     if (o->episodes) argv.push_back("--episodes=" + std::to_string(o->episodes));
-    exit_code = Run(*o, global, argv);
+    exit_code = RunScenarios(*o, global, argv, nullptr);
   });
 }
 

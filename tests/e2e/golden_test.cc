@@ -74,7 +74,9 @@ std::map<std::string, Golden> ReadGolden() {
 std::vector<std::string> ShippedScenarios() {
   std::vector<std::string> files;
   for (const auto& e : fs::recursive_directory_iterator(kSource / "scenarios")) {
-    if (e.path().extension() != ".json" || e.path().parent_path().filename() == "schema") continue;
+    if (e.path().extension() != ".json" || e.path().parent_path().filename() == "schema" ||
+        e.path().string().ends_with(".baseline.json"))  // a check baseline, not a scenario
+      continue;
     files.push_back(fs::relative(e.path(), kSource).string());
   }
   std::sort(files.begin(), files.end());

@@ -332,4 +332,16 @@ TEST(Tolerance, NaNAndInfinity) {
 }
 
 }  // namespace
+// A baseline keeps mean, std and n: the test from those is the test from the samples.
+TEST(Welch, FromSummaryEqualsFromSamples) {
+  const std::vector<double> a = {0.61, 0.58, 0.66, 0.59, 0.63, 0.60}, b = {0.55, 0.57, 0.52, 0.58};
+  const MeanTest s = WelchTest(a, b, 0.95);
+  const MeanTest f = WelchTestFromSummary({Mean(a), StdDev(a), 6}, {Mean(b), StdDev(b), 4}, 0.95);
+  EXPECT_DOUBLE_EQ(f.t, s.t);
+  EXPECT_DOUBLE_EQ(f.df, s.df);
+  EXPECT_DOUBLE_EQ(f.p_value, s.p_value);
+  EXPECT_DOUBLE_EQ(f.diff_low, s.diff_low);
+  EXPECT_TRUE(std::isnan(WelchTestFromSummary({0.5, kNaN, 1}, {0.4, 0.1, 9}, 0.95).p_value));
+}
+
 }  // namespace solobench::metrics

@@ -28,7 +28,8 @@ LoadedScenario Load(const std::string& relative) {
 TEST(ScenarioFilesTest, EveryShippedScenarioLoadsAndExpands) {
   int count = 0;
   for (const auto& entry : fs::recursive_directory_iterator(kScenarios)) {
-    if (entry.path().extension() != ".json" || entry.path().parent_path().filename() == "schema")
+    if (entry.path().extension() != ".json" || entry.path().parent_path().filename() == "schema" ||
+        entry.path().string().ends_with(".baseline.json"))
       continue;
     SCOPED_TRACE(entry.path().string());
     ++count;
@@ -39,13 +40,14 @@ TEST(ScenarioFilesTest, EveryShippedScenarioLoadsAndExpands) {
       ADD_FAILURE() << e.what();
     }
   }
-  EXPECT_EQ(count, 18);  // paper 6, courses 6, ci 1, sweeps 2, competence 3
+  EXPECT_EQ(count, 20);  // paper 6, courses 6, ci 3, sweeps 2, competence 3
 }
 
 TEST(ScenarioFilesTest, NamesAreUnique) {
   std::set<std::string> names;
   for (const auto& entry : fs::recursive_directory_iterator(kScenarios)) {
-    if (entry.path().extension() != ".json" || entry.path().parent_path().filename() == "schema")
+    if (entry.path().extension() != ".json" || entry.path().parent_path().filename() == "schema" ||
+        entry.path().string().ends_with(".baseline.json"))
       continue;
     const std::string name = LoadScenario(entry.path(), Options()).spec.name;
     EXPECT_TRUE(names.insert(name).second) << name << " twice";
