@@ -33,10 +33,11 @@ namespace solobench::reports {
 // when it falls by more than `abs` and a two-proportion test finds the difference; a continuous
 // metric when it worsens (its direction, or either way for a metric with none) by more than
 // max(abs, rel · |baseline|) and Welch's test finds it (with fewer than kMinValues values on a
-// side there is no judging it: skipped). "Finds" is at the baseline's family-wise significance,
-// Holm's step-down over every test of the run, so that a suite of hundreds of group × metric
-// tests raises a false alarm at most that often. The same changes the better way are reported
-// as improvements.
+// side there is no judging it: skipped). "Finds" is at the baseline's significance as a false
+// discovery rate over every test of the run (Benjamini-Hochberg): when nothing changed, a
+// suite of hundreds of group × metric tests raises a false alarm at most that often, and a
+// change that moves many groups is found with more power than a per-test correction gives.
+// The same changes the better way are reported as improvements.
 struct MetricCheck {
   bool rate = false;
   double abs = 0, rel = 0;  // the metric's unit; rates: a fraction (0.05 = 5 points)
@@ -59,7 +60,7 @@ struct Baseline {
   std::string commit, date, command;
   int episodes_per_group = 0;
   std::map<std::string, std::string> scenarios;  // name -> protocol hash
-  double significance = 0.05;                    // family-wise, over every test of a run
+  double significance = 0.05;                    // false discovery rate over a run's tests
   std::map<std::string, MetricCheck> checks;     // metric -> check, for every group
   std::vector<BaselineGroup> groups;
 

@@ -54,6 +54,8 @@ CheckResult CompareRate(const std::string& group, const std::string& metric, lon
   r.value = t.p1;
   r.low = t.ci1.low;
   r.high = t.ci1.high;
+  r.baseline_low = t.ci2.low;
+  r.baseline_high = t.ci2.high;
   r.p_value = t.p_value;
   const double drop = t.p2 - t.p1;
   r.beyond = std::fabs(drop) > check.abs;
@@ -95,33 +97,41 @@ std::string Message(const CheckResult& r, const MetricCheck& check) {
     return head + "not judged: " + std::to_string(r.n) + " values against " +
            std::to_string(r.n_baseline) + " (at least " + std::to_string(kMinValues) + " a side)";
   const char* rel = r.value < r.baseline ? " < " : r.value > r.baseline ? " > " : " = ";
-  std::string text = head + (r.rate ? Pct(r.value) : Value(r.value)) + rel + "baseline " +
-                     (r.rate ? Pct(r.baseline) : Value(r.baseline)) + " (";
+  // a rate with its interval: "80 % [71, 87]"
+  auto rate = [](double x, double lo, double hi) {
+    return Pct(x) + " [" + Fmt("%.0f", 100 * lo) + ", " + Fmt("%.0f", 100 * hi) + "]";
+  };
+  std::string text =
+      head + (r.rate ? rate(r.value, r.low, r.high) : Value(r.value)) + rel + "baseline " +
+      (r.rate ? rate(r.baseline, r.baseline_low, r.baseline_high) : Value(r.baseline)) + " (";
   if (!r.rate)
     text += "allowed ±" + Value(std::max(check.abs, check.rel * std::fabs(r.baseline))) + ", ";
   text += PText(r.p_value);
-  if (r.p_adjusted != r.p_value) text += ", Holm " + Fmt("%.3g", r.p_adjusted);
+  if (r.p_adjusted != r.p_value) text += ", adjusted " + Fmt("%.3g", r.p_adjusted);
   if (r.rate)
     text += ", " + std::to_string(r.n) + " vs " + std::to_string(r.n_baseline) + " episodes";
   return text + "; " + ToString(r.verdict) + ")";
 }
 
-// Holm's step-down adjustment of the tests' p-values: the k-th smallest of m is multiplied by
-// m − k + 1, and the adjusted values are made non-decreasing.
-void HolmAdjust(std::vector<CheckResult>& results) {
+// Benjamini and Hochberg's adjustment of the tests' p-values (the step-up rule for a false
+// discovery rate): the k-th smallest of m is multiplied by m / k, and the adjusted values are
+// made non-decreasing from the largest down. When nothing changed every discovery is false, so
+// the chance of any false alarm is then the rate itself.
+void AdjustForMultipleTests(std::vector<CheckResult>& results) {
   std::vector<CheckResult*> tested;
   for (auto& r : results)
     if (!std::isnan(r.p_value)) tested.push_back(&r);
   std::sort(tested.begin(), tested.end(),
             [](const CheckResult* a, const CheckResult* b) { return a->p_value < b->p_value; });
   const double m = static_cast<double>(tested.size());
-  double running = 0;
-  for (size_t k = 0; k < tested.size(); ++k) {
-    running = std::max(running, std::min(1.0, (m - static_cast<double>(k)) * tested[k]->p_value));
+  double running = 1.0;
+  for (size_t k = tested.size(); k-- > 0;) {
+    running = std::min(running, m / static_cast<double>(k + 1) * tested[k]->p_value);
     tested[k]->p_adjusted = running;
   }
 }
 
+// Worst first: regressions, improvements, the rest.
 int Rank(Verdict v) {
   switch (v) {
     case Verdict::kRegressed:
@@ -205,7 +215,7 @@ CheckSummary CompareWithBaseline(const std::vector<AggregateRow>& rows, const Ba
       }
     }
   }
-  HolmAdjust(s.results);
+  AdjustForMultipleTests(s.results);
   for (size_t i = 0; i < s.results.size(); ++i) {
     CheckResult& r = s.results[i];
     if (r.metric == "(group)") continue;
@@ -260,10 +270,10 @@ void WriteCheckMarkdown(const CheckSummary& s, const Baseline& b, std::ostream& 
       << (b.commit.empty() ? "unknown" : b.commit.substr(0, 12))
       << (b.date.empty() ? "" : " (" + b.date + ")") << ", " << b.groups.size()
       << " groups. Worst first; a regression needs both a change beyond the metric's tolerance "
-         "and a test that finds it at the family-wise significance "
-      << b.significance << " (Holm's adjustment over every test of the run).\n\n";
+         "and a test that finds it at a false discovery rate of "
+      << b.significance << " over every test of the run (Benjamini-Hochberg).\n\n";
   TextTable t(
-      {"verdict", "group", "metric", "run", "baseline", "p", "Holm p", "n (run / baseline)"});
+      {"verdict", "group", "metric", "run", "baseline", "p", "adjusted p", "n (run / baseline)"});
   t.SetAlign(1, TextTable::Align::kLeft);
   t.SetAlign(2, TextTable::Align::kLeft);
   for (const auto& r : s.results) {

@@ -22,8 +22,10 @@ struct CheckResult {
   bool rate = false;
   double baseline = metrics::kNaN, value = metrics::kNaN;  // rate fraction or metric mean
   double low = metrics::kNaN, high = metrics::kNaN;        // the run's interval of its value
+  // rates: the baseline's interval too (Wilson's, at the comparison's confidence)
+  double baseline_low = metrics::kNaN, baseline_high = metrics::kNaN;
   double p_value = metrics::kNaN;     // the test's own two-sided p; NaN: no test
-  double p_adjusted = metrics::kNaN;  // Holm's, over every test of the comparison
+  double p_adjusted = metrics::kNaN;  // Benjamini-Hochberg's, over the comparison's tests
   int worse = 0;                      // +1 the change is the worse way, -1 the better, 0 none
   bool beyond = false;                // the change exceeds the check's tolerance
   long n_baseline = 0, n = 0;
@@ -39,8 +41,8 @@ struct CheckSummary {
 // same label, for each metric the baseline checks. Throws std::invalid_argument listing the
 // baseline's groups that `rows` lacks (the suite no longer has them: bad input, not a
 // regression). Groups the run has and the baseline lacks are compared with nothing and listed
-// as skipped. `confidence` sets the reported intervals; the verdicts use the baseline's
-// family-wise significance on Holm-adjusted p-values.
+// as skipped. `confidence` sets the reported intervals; the verdicts compare p-values adjusted
+// for the number of tests (Benjamini-Hochberg) with the baseline's significance.
 CheckSummary CompareWithBaseline(const std::vector<AggregateRow>& rows, const Baseline& baseline,
                                  double confidence = 0.95);
 

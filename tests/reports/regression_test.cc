@@ -43,8 +43,8 @@ TEST(Regression, SurvivalNeedsADropBeyondToleranceThatATestFinds) {
   EXPECT_EQ(r.verdict, Verdict::kRegressed);
   EXPECT_NEAR(r.p_value, 0.0013406411172294875, 1e-9);
   EXPECT_EQ(r.message,
-            "ci solo9 default trot flat survival 80 % < baseline 95 % (p = 0.001, Holm 0.00268, "
-            "100 vs 100 episodes; regressed)");
+            "ci solo9 default trot flat survival 80 % [71, 87] < baseline 95 % [89, 98] (p = "
+            "0.001, adjusted 0.00268, 100 vs 100 episodes; regressed)");
   EXPECT_EQ(far.regressions, 1);
   EXPECT_EQ(far.results.front().verdict, Verdict::kRegressed);  // worst first
   // the other way round it is an improvement, not a failure
@@ -80,9 +80,10 @@ TEST(Regression, AContinuousMetricNeedsBothToleranceAndSignificance) {
             Verdict::kImproved);
 }
 
-// Every test of a run counts against one family-wise significance (Holm): the smallest p-value
-// of m is multiplied by m, so a change one test alone would call significant is not, among many.
-TEST(Regression, SignificanceIsFamilyWiseOverTheRunsTests) {
+// Every test of a run counts against one significance (Benjamini-Hochberg): alone among m, the
+// smallest p-value is multiplied by m, so a change one test alone would call significant is
+// not, among many.
+TEST(Regression, SignificanceIsOverEveryTestOfTheRun) {
   std::vector<metrics::EpisodeRecord> base, run;
   for (int g = 0; g < 20; ++g) {
     const std::string label = "g" + std::to_string(g);
@@ -138,8 +139,8 @@ TEST(Regression, JUnitHasATestCasePerGroupAndMetricWithTheNumbers) {
   WriteCheckJUnit(s, "ci", junit);
   EXPECT_NE(junit.str().find("tests=\"2\" failures=\"1\""), std::string::npos) << junit.str();
   EXPECT_NE(junit.str().find("<testcase classname=\"ci solo9 default trot flat\" name=\"survival\">"
-                             "<failure message=\"ci solo9 default trot flat survival 80 % &lt; "
-                             "baseline 95 % (p = 0.001"),
+                             "<failure message=\"ci solo9 default trot flat survival 80 % [71, 87] "
+                             "&lt; baseline 95 % [89, 98] (p = 0.001"),
             std::string::npos)
       << junit.str();
   WriteCheckMarkdown(s, b, md);
