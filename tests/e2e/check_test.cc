@@ -1,6 +1,8 @@
 // End-to-end: `solobench check` against a baseline it wrote, through its exit codes and files.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdint>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -111,11 +113,55 @@ TEST_F(CheckTest, BadInputIsExitTwo) {
 TEST(CheckSuite, TheCiSuitePassesAgainstItsCommittedBaseline) {
   const std::string ci = std::string(SOLOBENCH_SOURCE_DIR) + "/scenarios/ci/";
   const auto out = solobench::testing::ProcessTempDir("check_test_") / "ci_suite";
-  const auto r = RunSolobench("check " + ci + "regression.json " + ci +
-                              "regression_push.json --baseline " + ci +
-                              "regression.baseline.json -o " + out.string());
+  const auto r =
+      RunSolobench("check " + ci + "regression.json " + ci + "regression_push.json --baseline " +
+                   ci + "regression.baseline.json -o " + out.string());
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("## solobench check: no regression"), std::string::npos) << r.output;
+}
+
+// The shipped policy with noise on its feedback (three times the spread of its own weights, a
+// seeded draw): the quick suite fails with exit 1 and names the groups that lost survival,
+// gait or tracking. A subtler change (the feedback zeroed) is below what 20 episodes a group
+// resolve among the suite's 250 tests: docs/check.md gives both figures.
+TEST(CheckSuite, ANoisyPolicyFailsTheCiSuiteNamingTheGroups) {
+  const std::string ci = std::string(SOLOBENCH_SOURCE_DIR) + "/scenarios/ci/";
+  std::ifstream in(std::string(SOLOBENCH_SOURCE_DIR) + "/robots/solo9/policies/trot/policy.json");
+  nlohmann::json p = nlohmann::json::parse(in);
+  auto& w = p["feedback"]["matrix"];
+  double sum = 0, sum2 = 0;
+  for (const auto& x : w) {
+    sum += x.get<double>();
+    sum2 += x.get<double>() * x.get<double>();
+  }
+  const double n = static_cast<double>(w.size()), sd = std::sqrt(sum2 / n - (sum / n) * (sum / n));
+  // SplitMix64 and Box-Muller: the same draw with every standard library
+  uint64_t state = 1;
+  auto uniform = [&state] {
+    uint64_t z = (state += 0x9e3779b97f4a7c15ULL);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    return (static_cast<double>((z ^ (z >> 31)) >> 11) + 0.5) / 9007199254740992.0;
+  };
+  for (auto& x : w)
+    x = x.get<double>() +
+        3 * sd * std::sqrt(-2 * std::log(uniform())) * std::cos(2 * M_PI * uniform());
+  const auto dir = solobench::testing::ProcessTempDir("check_test_");
+  std::filesystem::create_directories(dir);
+  const auto noisy = dir / "noisy_trot.json";
+  std::ofstream(noisy) << p.dump();
+  const auto r = RunSolobench(
+      "check " + ci + "regression.json " + ci + "regression_push.json --baseline " + ci +
+      "regression.baseline.json -o " + (dir / "noisy_ci").string() +
+      " --set 'policies=[{\"robot\":\"solo9\",\"gait\":\"trot\",\"backend\":\"tg\",\"file\":\"" +
+      noisy.string() + "\"}]'");
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("regression: ci_regression solo9 default trot terrain="),
+            std::string::npos)
+      << r.output;
+  // only the policy that changed: no other robot's group is named
+  EXPECT_EQ(r.output.find("regression: ci_regression solo12"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("regression: ci_regression solo8"), std::string::npos) << r.output;
 }
 
 }  // namespace
