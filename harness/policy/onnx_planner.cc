@@ -66,7 +66,8 @@ void OnnxPlanner::ExpectOne(size_t got, const std::string& what, const std::stri
 
 void OnnxPlanner::Outputs(const onnx::GraphProto& g,
                           const std::vector<std::pair<std::string, std::string>>& state) {
-  for (const auto& [in_name, out_name] : state) {
+  for (const auto& pair : state) {  // not a structured binding: clang 14 cannot capture one
+    const std::string& out_name = pair.second;
     if (std::none_of(g.output().begin(), g.output().end(),
                      [&](const auto& o) { return o.name() == out_name; }))
       Fail("recurrent state output '" + out_name + "' is not a graph output");
